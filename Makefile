@@ -1,10 +1,11 @@
 # Decel: two commands on a fresh machine.
 #   make demo   install dependencies, build (Release), run the main example
 #   make test   install dependencies, build, run every test through ctest
+#   make dragonfly-mc   the four Dragonfly campaigns and their Table 2 (out/dragonfly_mc)
 JOBS ?= $(shell nproc)
 BUILD ?= build/release
 
-.PHONY: deps build demo test bench clean format
+.PHONY: deps build demo test bench clean format dragonfly-mc
 
 deps:
 	@bash scripts/install-deps.sh
@@ -26,6 +27,11 @@ bench: deps
 	@cmake --preset release -DDECEL_BENCH=ON >/dev/null
 	@cmake --build $(BUILD) -j $(JOBS) --target decel_bench
 	@$(BUILD)/bench/decel_bench
+
+# The four Dragonfly Monte Carlo campaigns and their Table 2 (docs/dragonfly.md).
+DRAGONFLY_RUNS ?= 600
+dragonfly-mc: build
+	@DECEL=$(BUILD)/decel examples/dragonfly/run_all.sh $(DRAGONFLY_RUNS) out/dragonfly_mc
 
 format:
 	@find src apps tests bench verification -name '*.h' -o -name '*.cc' | xargs clang-format -i

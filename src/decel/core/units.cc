@@ -52,6 +52,7 @@ constexpr UnitDef kUnits[] = {
     {"lbf", kLbf, dim::kForce},
     {"klbf", 1e3 * kLbf, dim::kForce},
     {"kgf", kG0, dim::kForce},
+    {"gee", kG0, dim::kAcceleration},  // standard gravity g0, for loads in Earth g (12 gee)
     {"Pa", 1.0, dim::kPressure},
     {"hPa", 100.0, dim::kPressure},
     {"kPa", 1e3, dim::kPressure},

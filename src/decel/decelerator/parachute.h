@@ -83,6 +83,10 @@ struct Parachute {
   double swivel_damping = 0.0;   ///< N·m·s/rad on the relative spin when there is no swivel
   BuoyancyApparentMass buoyancy;
   bool track_after_release = false;  ///< keep integrating the canopy once it is cut away
+  /// Starts deployed: at t = 0 the parachute is at line stretch, its canopy in place behind
+  /// the vehicle (System::PlaceDeployedParachutes) and its first stage inflating; there is no
+  /// deployment and no snatch. The vehicle's deck mass still includes the pack.
+  bool deployed_at_start = false;
   size_t vehicle = 0;    ///< body index of the vehicle it is packed in
   size_t body = 0;       ///< body index of the parachute itself (a point mass)
   Vec3 attach_B = Vec3::Zero();  ///< riser attachment on the vehicle, body axes from the CG [m]

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "decel/aero/aero_model.h"
+#include "decel/aero/sutton_graves.h"
 #include "decel/dynamics/mass_properties.h"
 
 namespace decel::dynamics {
@@ -43,6 +44,8 @@ struct Body {
   std::vector<AeroConfiguration> configurations;
   /// Starts inactive (appears at an event, e.g. a jettisoned shield).
   bool starts_inactive = false;
+  /// Stagnation-point heating indicator (history column heat_rate_W_m2), or none.
+  aero::StagnationHeating heating;
 
   size_t state_size() const {
     return kind == BodyKind::kRigid6Dof ? kRigidStateSize : kPointStateSize;

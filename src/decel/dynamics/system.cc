@@ -38,8 +38,10 @@ int System::FindBody(const std::string& name) const {
   return -1;
 }
 
-DiscreteState System::InitialDiscreteState(size_t event_count) const {
+DiscreteState System::InitialDiscreteState(size_t event_count, size_t spin_controllers) const {
   DiscreteState d;
+  d.command_torque_B.assign(bodies_.size(), Vec3::Zero());
+  d.spin_control.assign(spin_controllers, SpinControlMode{});
   for (const auto& b : bodies_) {
     d.mass.push_back(b.mass);
     d.active.push_back(1);
@@ -52,6 +54,29 @@ DiscreteState System::InitialDiscreteState(size_t event_count) const {
   }
   // A stowed parachute's body is inactive; its pack mass is part of the vehicle's.
   for (const auto& p : parachutes_) d.active[p.body] = 0;
+  // A parachute deployed at the start is at line stretch at t = 0 (the discrete part of
+  // DeployParachute + LineStretch + StartStage(0), without the ejection and the snatch; its
+  // continuous state is written by PlaceDeployedParachutes).
+  for (size_t p = 0; p < parachutes_.size(); ++p) {
+    const decelerator::Parachute& c = parachutes_[p];
+    if (!c.deployed_at_start || c.stages.empty()) continue;
+    decelerator::ParachuteMode& mode = d.chutes[p];
+    d.mass[c.vehicle].mass -= c.pack_mass;
+    d.mass[c.body].mass = c.pack_mass;
+    d.active[c.body] = c.model == decelerator::ParachuteModel::kSimple ? 0 : 1;
+    mode.phase = decelerator::ParachutePhase::kInflating;
+    mode.deploy_time = mode.line_stretch_time = 0.0;
+    // Not known without the continuous state; no snatch.
+    mode.line_stretch_speed = std::numeric_limits<double>::quiet_NaN();
+    mode.line_stretch_altitude = std::numeric_limits<double>::quiet_NaN();
+    mode.snatch_energy = 0.0;
+    const decelerator::Stage& st = c.stages.front();
+    mode.stage = 0;
+    mode.stage_start = 0.0;
+    mode.stage_cds_start = std::min(c.deployment.pack_drag_area, st.drag_area);
+    mode.stage_fill_time = st.inflation.fill_time;  // a timer (the deck requires it for growth)
+    mode.stage_distance_start = 0.0;
+  }
   return d;
 }
 
@@ -74,6 +99,21 @@ double System::BodyMass(size_t i, const double* x, const DiscreteState& d) const
     }
   }
   return m;
+}
+
+Vec3 System::SensedAcceleration(size_t i, double t, const double* x,
+                                 const DiscreteState& d) const {
+  // The state holds at most kMaxBodies rigid bodies plus one parachute (3 states) per body.
+  constexpr size_t kMaxState = kMaxBodies * (kRigidStateSize + kParachuteStates);
+  std::array<double, kMaxState> xdot;
+  if (state_size_ > kMaxState || !d.active[i]) return Vec3::Zero();
+  Derivatives(t, x, d, xdot.data());
+  const double* f = xdot.data() + offsets_[i] + slot::kVelocity;
+  const double* xb = x + offsets_[i];
+  const Mat3 R_IF = env_.planet.FixedToInertial(t);
+  const Vec3 p_I(xb[slot::kPosition], xb[slot::kPosition + 1], xb[slot::kPosition + 2]);
+  const Vec3 g_I = R_IF * env_.planet.gravity->Acceleration(R_IF.transpose() * p_I);
+  return Vec3(f[0], f[1], f[2]) - g_I;
 }
 
 env::Geodetic System::Geodetic(size_t i, double t, const double* x) const {
@@ -384,6 +424,8 @@ void System::Derivatives(double t, const double* x, const DiscreteState& d, doub
     if (b.kind == BodyKind::kRigid6Dof) {
       force_I[i] = s[i].R_IB * s[i].aero_out.force_B;
       moment_B[i] = s[i].aero_out.moment_B;
+      // Flight-software actuator torque (despin rotors), held between ticks.
+      if (!d.command_torque_B.empty()) moment_B[i] += d.command_torque_B[i];
     } else {
       // Aerodynamic x axis along the air-relative velocity (see Sample).
       const double v = s[i].v_air_I.norm();
@@ -612,6 +654,59 @@ void System::ReleaseParachute(size_t p, double t, const double* x, DiscreteState
   (void)x;
   mode.phase = decelerator::ParachutePhase::kReleased;
   if (!c.track_after_release) d.active[c.body] = 0;  // it drifts away, no longer simulated
+}
+
+void System::PlaceDeployedParachutes(double t, double* x) const {
+  const DiscreteState d = InitialDiscreteState(0);
+  for (size_t p = 0; p < parachutes_.size(); ++p) {
+    const decelerator::Parachute& c = parachutes_[p];
+    if (!c.deployed_at_start || c.stages.empty()) continue;
+    BodySample v;
+    Sample(c.vehicle, t, x, d, &v);
+    const bool rigid_vehicle = bodies_[c.vehicle].kind == BodyKind::kRigid6Dof;
+    // The attachment (two-body riser) or nominal confluence point, as in SampleParachute, and
+    // the vehicle's inertial rate (the canopy turns with it).
+    const Vec3 r_att = rigid_vehicle ? Vec3(v.R_IB * c.attach_B) : Vec3::Zero();
+    const Vec3 w_I = rigid_vehicle ? Vec3(v.R_IB * v.w_IB_B) : Vec3::Zero();
+    const Vec3 p_att = v.p_I + r_att;
+    const Vec3 v_att = v.v_I + w_I.cross(r_att);
+    // The canopy trails the attachment point upstream, at the line length: towards the
+    // vehicle is along the air-relative velocity of that point (with no airspeed: the
+    // vehicle's +x axis, a rigid vehicle's aft being −x; a point mass's: down).
+    const Vec3 v_air = v.v_air_I + w_I.cross(r_att);
+    Vec3 u = v.gravity_I.norm() > 0.0 ? Vec3(v.gravity_I.normalized()) : Vec3(Vec3::UnitZ());
+    if (v_air.norm() > 0.0) {
+      u = v_air.normalized();
+    } else if (rigid_vehicle) {
+      u = v.R_IB.col(0);
+    }
+    const double len = c.model == decelerator::ParachuteModel::kSimple ? 0.0 : c.line_length;
+    const Vec3 p_c = p_att - len * u;
+    // Moving rigidly with the vehicle: the lines start at their rest length, not stretching.
+    const Vec3 v_c = v_att + w_I.cross(p_c - p_att);
+    double* xc = x + offsets_[c.body];
+    for (int k = 0; k < 3; ++k) {
+      xc[slot::kPosition + k] = p_c[k];
+      xc[slot::kVelocity + k] = v_c[k];
+    }
+    if (bodies_[c.body].kind == BodyKind::kRigid6Dof) {
+      // Canopy axes as at LineStretch: x from the canopy towards the vehicle.
+      Vec3 ref = v.R_IB.col(1);
+      if (std::abs(ref.dot(u)) > 0.9) ref = v.R_IB.col(2);
+      const Vec3 z_axis = u.cross(ref).normalized();
+      Mat3 R_IC;
+      R_IC.col(0) = u;
+      R_IC.col(1) = z_axis.cross(u);
+      R_IC.col(2) = z_axis;
+      StoreQuat(Quat(R_IC), xc + slot::kQuaternion);
+      const Vec3 w_C = R_IC.transpose() * w_I;
+      for (int k = 0; k < 3; ++k) xc[slot::kRate + k] = w_C[k];
+    }
+    double* xs = x + chute_offsets_[p];
+    xs[0] = c.line_length;  // paid out: BodyMass moves the lines' mass to the vehicle
+    xs[1] = 0.0;
+    xs[2] = 0.0;
+  }
 }
 
 void System::SeparateBody(size_t body, size_t from, const Vec3& offset_B, const Vec3& dv_B,

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,18 @@ struct Environment {
   std::shared_ptr<const env::Wind> wind;              ///< never null
 };
 
+/// State of one flight-software spin controller (events/despin_controller.h), changed only at
+/// its ticks.
+struct SpinControlMode {
+  bool enabled = false;  ///< the enabling event has fired and a tick has run since
+  bool on = false;       ///< torque commanded now
+  /// Time the controller last switched off [s]; −∞ while it has never been on.
+  double last_off = -std::numeric_limits<double>::infinity();
+  double last_on = std::numeric_limits<double>::quiet_NaN();  ///< last switch-on time [s]
+  int activations = 0;  ///< number of switch-ons so far
+  double torque = 0.0;  ///< commanded torque about the body x axis now [N·m]
+};
+
 /// What can change at events (discrete state). Sized at set-up; events overwrite values.
 struct DiscreteState {
   std::vector<MassProperties> mass;   ///< per body
@@ -33,6 +46,10 @@ struct DiscreteState {
   std::vector<double> event_times;    ///< per event definition: time it fired, NaN if not
   std::vector<decelerator::ParachuteMode> chutes;  ///< per parachute
   std::vector<int> aero_config;  ///< per body: -1 its own aerodynamics, k its configuration k
+  /// Per body: torque commanded by flight software (actuators), body axes, about the CG [N·m];
+  /// held constant between flight-software ticks (zero-order hold).
+  std::vector<Vec3> command_torque_B;
+  std::vector<SpinControlMode> spin_control;  ///< per spin controller (sim::Model::despin)
 };
 
 /// Motion restricted to one inertial plane (DCLDYN's planar 3-DOF: range, altitude, pitch).
@@ -120,8 +137,9 @@ class System {
   /// Index of the body called `name`, or -1.
   int FindBody(const std::string& name) const;
 
-  /// The initial discrete state (mass properties of t = 0, all bodies active).
-  DiscreteState InitialDiscreteState(size_t event_count) const;
+  /// The initial discrete state (mass properties of t = 0, all bodies active, no commanded
+  /// torque, `spin_controllers` idle spin controllers).
+  DiscreteState InitialDiscreteState(size_t event_count, size_t spin_controllers = 0) const;
 
   /// Pure derivative: xdot = f(t, x; d). Never allocates, never changes anything else.
   void Derivatives(double t, const double* x, const DiscreteState& d, double* xdot) const;
@@ -129,6 +147,11 @@ class System {
   /// Evaluates body `i` at (t, x) in full (environment, aerodynamics, derived outputs).
   void Sample(size_t i, double t, const double* x, const DiscreteState& d,
               BodySample* out) const;
+
+  /// Sensed (non-gravitational specific) acceleration of body i at its CG, inertial axes
+  /// [m/s²]: v̇ − g, what an ideal accelerometer at the CG reads (aerodynamics, parachutes,
+  /// added mass). Evaluates the full derivative on a stack buffer: no allocation.
+  Vec3 SensedAcceleration(size_t i, double t, const double* x, const DiscreteState& d) const;
 
   /// Geodetic coordinates of body i only (cheap: no environment or aerodynamics).
   env::Geodetic Geodetic(size_t i, double t, const double* x) const;
@@ -159,6 +182,13 @@ class System {
   /// inelastic exchange: momentum conserved) and the first stage starts inflating. Returns the
   /// kinetic energy lost [J].
   double LineStretch(size_t p, double t, double* x, DiscreteState& d) const;
+  /// Writes the continuous state of every parachute deployed at the start
+  /// (Parachute::deployed_at_start; InitialDiscreteState sets its mode) into x, the state at
+  /// time t with the vehicles' blocks already filled: the canopy body at line stretch, at
+  /// `line_length` upstream of the vehicle's attachment point (against that point's
+  /// air-relative velocity), moving rigidly with the vehicle; a 6-DOF canopy with its x axis
+  /// towards the vehicle, as LineStretch places it; the lines paid out.
+  void PlaceDeployedParachutes(double t, double* x) const;
   /// Starts stage k (disreef): its fill time uses the vehicle's airspeed now.
   void StartStage(size_t p, int k, double t, const double* x, DiscreteState& d) const;
   /// Starts body `body` (inactive until now) at the state of body `from`, displaced by

@@ -53,6 +53,25 @@ class SetMassPropertiesAction final : public Action {
   dynamics::MassProperties mp_;
 };
 
+/// A part of mass Δm leaves a body (heat-shield jettison) without a body of its own: the mass
+/// drops to m − Δm and the inertia scales with it, I' = I·(m − Δm)/m (the part is assumed to
+/// have the body's radii of gyration about its CG, and the CG does not move). Position,
+/// velocity, attitude and rates are continuous. Used when the same part leaves vehicles of
+/// different mass (Dragonfly CBE and MPV). Does nothing if Δm ≥ m.
+class JettisonMassAction final : public Action {
+ public:
+  JettisonMassAction(size_t body, std::string body_name, double mass)
+      : body_(body), body_name_(std::move(body_name)), mass_(mass) {}
+  void Apply(const dynamics::System&, double, double*, dynamics::DiscreteState& d,
+             ActionEffect*) const override;
+  std::string Describe() const override;
+
+ private:
+  size_t body_;
+  std::string body_name_;
+  double mass_;  ///< kg
+};
+
 /// Switches a body to one of its aerodynamic configurations (jettison of a heat shield).
 class SetConfigurationAction final : public Action {
  public:

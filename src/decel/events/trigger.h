@@ -34,20 +34,29 @@ class Trigger {
   }
 };
 
-/// Scalar signals a trigger can watch.
+/// Scalar signals a trigger can watch (all from System::Sample unless noted; docs/events.md).
 enum class Signal {
   kTime,             ///< s (absolute simulation time)
   kAltitude,         ///< m, geometric height of the body
   kMach,
   kDynamicPressure,  ///< Pa
   kSpeed,            ///< m/s, air-relative speed
+  kTotalAoa,         ///< rad, total angle of attack α_t = acos(u/V) (air-relative)
+  /// m/s², |v̇ − g| at the CG: the magnitude an ideal IMU accelerometer senses
+  /// (System::SensedAcceleration)
+  kSensedAcceleration,
+  kPressure,      ///< Pa, static pressure of the atmosphere at the body (plus a sensor bias)
+  kDownVelocity,  ///< m/s, planet-relative velocity along local down (NED z), positive down
+  kSpinRate,      ///< rad/s, inertial body rate about body x (p of w_IB_B), signed
 };
 
-/// witness = signal − threshold, for one body (ignored for kTime).
+/// witness = signal + bias − threshold, for one body (ignored for kTime). `bias` models a
+/// constant sensor error (e.g. the pressure transducer of the Dragonfly main-parachute
+/// trigger, dispersed per Monte Carlo case: the paper's "simple Gaussian noise model").
 class SignalTrigger final : public Trigger {
  public:
   SignalTrigger(Signal signal, size_t body, std::string body_name, double threshold,
-                Crossing direction);
+                Crossing direction, double bias = 0.0);
   double Witness(const dynamics::System& sys, double t, const double* x,
                  const dynamics::DiscreteState& d) const override;
   Crossing direction() const override { return direction_; }
@@ -62,6 +71,7 @@ class SignalTrigger final : public Trigger {
   std::string body_name_;
   double threshold_;
   Crossing direction_;
+  double bias_;
 };
 
 /// Fires `delay` seconds after event number `event` fired: witness = t − (t_event + delay),
@@ -69,6 +79,9 @@ class SignalTrigger final : public Trigger {
 class TimeSinceEventTrigger final : public Trigger {
  public:
   TimeSinceEventTrigger(size_t event, std::string event_name, double delay);
+  /// Binds the event index once all events are known (deck compilation only).
+  void set_event(size_t event) { event_ = event; }
+  const std::string& event_name() const { return event_name_; }
   double Witness(const dynamics::System& sys, double t, const double* x,
                  const dynamics::DiscreteState& d) const override;
   Crossing direction() const override { return Crossing::kRising; }

@@ -254,6 +254,8 @@ Dimension UnitDimension(const std::string& unit) {
   if (unit == "N") return dim::kForce;
   if (unit == "kg") return dim::kMass;
   if (unit == "s") return dim::kTime;
+  if (unit == "W_m2") return dim::kForce * dim::kSpeed / dim::kArea;  // heat rate
+  if (unit == "N_m") return dim::kForce * dim::kLength;                 // torque
   return dim::kNone;
 }
 
@@ -278,7 +280,16 @@ std::string UnitSuffix(const Dimension& d) {
 
 std::string FormatSi(double v, const Dimension& d) {
   if (d == dim::kNone) return fmt::format("{}", v);
-  return fmt::format("{} {}", v, d.ToString());
+  // The unit parser reads '*' and '/' left to right, so every denominator factor gets its own
+  // '/' ("kg/m/s^2" for a pressure; Dimension::ToString's "kg/m*s^2" would read as kg*s^2/m).
+  std::string unit = d.ToString();
+  const size_t slash = unit.find('/');
+  if (slash != std::string::npos) {
+    for (size_t i = slash; i < unit.size(); ++i) {
+      if (unit[i] == '*') unit[i] = '/';
+    }
+  }
+  return fmt::format("{} {}", v, unit);
 }
 
 std::optional<std::pair<double, Dimension>> ParseAnyQuantity(const std::string& text) {

@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "decel/io/parse_aero.h"
 #include "decel/events/parachute_events.h"
 #include "decel/io/parse_env.h"
 #include "decel/io/parse_parachute.h"
+#include "decel/io/parse_trigger.h"
 #include "decel/sim/cvode_integrator.h"
 
 namespace decel::io {
@@ -127,27 +129,6 @@ void InitialState(const env::Planet& planet, double t0, const Body& body, const 
   for (int k = 0; k < 3; ++k) x[dynamics::slot::kRate + k] = w_B[k];
 }
 
-struct TriggerSpec {
-  std::string key;
-  events::Signal signal;
-  events::Crossing dir;
-  Dimension dim;
-};
-
-const TriggerSpec kTriggers[] = {
-    {"altitude_below", events::Signal::kAltitude, events::Crossing::kFalling, dim::kLength},
-    {"altitude_above", events::Signal::kAltitude, events::Crossing::kRising, dim::kLength},
-    {"mach_below", events::Signal::kMach, events::Crossing::kFalling, dim::kNone},
-    {"mach_above", events::Signal::kMach, events::Crossing::kRising, dim::kNone},
-    {"dynamic_pressure_below", events::Signal::kDynamicPressure, events::Crossing::kFalling,
-     dim::kPressure},
-    {"dynamic_pressure_above", events::Signal::kDynamicPressure, events::Crossing::kRising,
-     dim::kPressure},
-    {"speed_below", events::Signal::kSpeed, events::Crossing::kFalling, dim::kSpeed},
-    {"speed_above", events::Signal::kSpeed, events::Crossing::kRising, dim::kSpeed},
-    {"time", events::Signal::kTime, events::Crossing::kRising, dim::kTime},
-};
-
 size_t ResolveBody(const MapReader& r, const dynamics::System& sys, const char* key) {
   if (!r.Has(key)) return 0;
   std::string name = r.String(key);
@@ -180,6 +161,13 @@ std::shared_ptr<const events::Action> ParseAction(const DeckNode& n, const dynam
     MassProperties mp;
     if (!ParseMassProperties(m, point, &mp)) return nullptr;
     return std::make_shared<events::SetMassPropertiesAction>(body, sys.body(body).name, mp);
+  }
+  if (r.Has("jettison")) {
+    // A part leaves without a body of its own (events/action.h JettisonMassAction).
+    MapReader m = r.Map("jettison", true);
+    const size_t body = ResolveBody(m, sys, "body");
+    const double mass = m.Quantity("mass", dim::kMass, std::nullopt, MapReader::Positive());
+    return std::make_shared<events::JettisonMassAction>(body, sys.body(body).name, mass);
   }
   if (r.Has("set_configuration")) {
     MapReader m = r.Map("set_configuration", true);
@@ -301,6 +289,14 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
       b.configurations.push_back(std::move(ac));
     }
     b.starts_inactive = !br.Bool("initially_active", true);
+    if (MapReader hr = br.Map("heating"); hr.valid()) {
+      // Sutton–Graves stagnation heating indicator (aero/sutton_graves.h); k in kg^0.5/m
+      // (SI; a bare number because the unit has half-integer exponents).
+      hr.Choice("model", {"sutton_graves"}, "sutton_graves");
+      b.heating.nose_radius =
+          hr.Quantity("nose_radius", dim::kLength, std::nullopt, MapReader::Positive());
+      b.heating.k = hr.Number("k", std::nullopt, MapReader::Positive());
+    }
     inits.push_back(b.starts_inactive ? BodyInit{} : ParseInitial(br.Map("initial", true)));
     stop_at_ground.push_back(br.Bool("stop_at_ground", true));
     bodies.push_back(std::move(b));
@@ -398,6 +394,12 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
   model->system = dynamics::System(env, bodies, chutes, planar);
   const dynamics::System& sys = model->system;
 
+  // Flight software (despin controllers); their enabling events are resolved below.
+  std::vector<DespinSpec> despin = ParseDespin(top, sys);
+  std::vector<std::string> despin_names;
+  for (const auto& dsp : despin) despin_names.push_back(dsp.settings.name);
+  std::vector<EventReference> event_refs;
+
   // Events: user events, then the implicit ground impacts.
   auto ev_readers = top.MapList("events");
   std::vector<std::string> after_names;
@@ -417,14 +419,8 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
     }
     MapReader w = er.Map("when", true);
     const size_t body = ResolveBody(er, sys, "body");
-    int found = 0;
-    for (const auto& ts : kTriggers) {
-      if (!w.Has(ts.key)) continue;
-      ++found;
-      const double v = w.Quantity(ts.key, ts.dim);
-      ev.trigger = std::make_shared<events::SignalTrigger>(
-          ts.signal, body, sys.body_count() ? sys.body(body).name : "", v, ts.dir);
-    }
+    const TriggerContext tctx{&sys, body, &despin_names, &event_refs, model->events.size()};
+    int found = ParseTriggerKeys(w, tctx, &ev.trigger);
     double delay = std::numeric_limits<double>::quiet_NaN();
     if (w.Has("after_event")) {
       ++found;
@@ -435,11 +431,8 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
       ev.armed_after = -2 - static_cast<int>(after_names.size() - 1);
     }
     if (w.valid() && found != 1) {
-      er.Error("when", fmt::format("expected exactly one trigger (altitude_below, altitude_above, "
-                                   "mach_below, mach_above, dynamic_pressure_below, "
-                                   "dynamic_pressure_above, speed_below, speed_above, time, "
-                                   "after_event); found {}",
-                                   found));
+      er.Error("when", fmt::format("expected exactly one trigger ({}); found {}",
+                                   TriggerKeyList(), found));
     }
     if (er.Has("after")) {
       after_names.push_back(er.String("after"));
@@ -504,6 +497,27 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
     }
     ev.armed_after = idx;
   }
+  {
+    std::vector<std::string> names;
+    for (const auto& e : model->events) names.push_back(e.name);
+    ResolveEventReferences(event_refs, names);
+    for (size_t k = 0; k < despin.size(); ++k) {
+      events::DespinSettings st = despin[k].settings;
+      if (!despin[k].after.empty()) {
+        for (size_t j = 0; j < names.size(); ++j) {
+          if (names[j] == despin[k].after) st.enable_event = static_cast<int>(j);
+        }
+        if (st.enable_event < 0) {
+          despin[k].reader.Error("after", fmt::format("no event named '{}'", despin[k].after));
+        }
+      }
+      try {
+        model->despin.emplace_back(k, st);
+      } catch (const std::invalid_argument& e) {
+        despin[k].reader.Error("period", e.what());
+      }
+    }
+  }
   for (size_t b = 0; b < sys.body_count(); ++b) {
     if (!stop_at_ground[b]) continue;
     events::EventDefinition ev;
@@ -524,6 +538,7 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
     InitialState(sys.environment().planet, model->start_time, sys.body(b), inits[b],
                  model->initial_state.data() + sys.offset(b));
   }
+  sys.PlaceDeployedParachutes(model->start_time, model->initial_state.data());
   return model;
 }
 

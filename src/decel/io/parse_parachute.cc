@@ -262,6 +262,24 @@ bool ParseParachute(const MapReader& r, const std::vector<dynamics::Body>& bodie
     }
     c.stages.push_back(std::move(st));
   }
+
+  // Starting deployed (docs/decelerator.md §4): the first stage starts at t = 0, before any
+  // airspeed is known to the discrete state, so its fill time must be a timer.
+  c.deployed_at_start = r.Bool("deployed_at_start", false);
+  if (c.deployed_at_start) {
+    if (!c.stages.empty() && c.stages[0].inflation.kind == InflationLaw::Kind::kGrowth &&
+        !(c.stages[0].inflation.fill_time > 0.0)) {
+      r.Error("deployed_at_start",
+              "a parachute deployed at the start needs its first stage's fill time as fill_time "
+              "(fill_constant needs the airspeed at line stretch)");
+    }
+    if (found && !(bodies[c.vehicle].mass.mass > c.pack_mass)) {
+      r.Error("deployed_at_start",
+              fmt::format("the vehicle '{}' ({} kg) must weigh more than the pack ({} kg): its "
+                          "deck mass includes the pack, which leaves it at t = 0",
+                          vehicle, bodies[c.vehicle].mass.mass, c.pack_mass));
+    }
+  }
   return r.diag().size() == errors;
 }
 

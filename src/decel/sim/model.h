@@ -8,6 +8,7 @@
 
 #include "decel/dynamics/system.h"
 #include "decel/events/action.h"
+#include "decel/events/despin_controller.h"
 
 namespace decel::sim {
 
@@ -33,6 +34,9 @@ struct Model {
   std::string name;  ///< deck name (output folder default)
   dynamics::System system;
   std::vector<events::EventDefinition> events;
+  /// Flight-software despin controllers, ticked by the run loop at their own rates
+  /// (DiscreteState::spin_control[k] is controller k's state).
+  std::vector<events::DespinController> despin;
   std::vector<double> initial_state;  ///< x(start_time), layout of system
   double start_time = 0.0;            ///< s
   double end_time = 0.0;              ///< s

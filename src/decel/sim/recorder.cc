@@ -21,7 +21,8 @@ const std::vector<std::string>& BodyQuantityNames() {
       "pressure_Pa",    "temperature_K", "speed_of_sound_m_s", "gravity_m_s2",
       "airspeed_m_s",   "alpha_deg",     "beta_deg",          "aero_force_x_N",
       "aero_force_y_N", "aero_force_z_N", "mass_kg",        "flight_path_angle_deg",
-      "nadir_deg",      "sensed_accel_m_s2", "sensed_accel_x_m_s2",
+      "nadir_deg",      "sensed_accel_m_s2", "sensed_accel_x_m_s2", "alpha_total_deg",
+      "heat_rate_W_m2",
   };
   return kNames;
 }
@@ -88,6 +89,11 @@ void BodyQuantities(const dynamics::System& sys, size_t body, double t, const do
     o[k++] = nan;
     o[k++] = nan;
   }
+  o[k++] = rigid ? s.aero_in.alpha_total * kRadToDeg : nan;
+  // Sutton–Graves stagnation heating (aero/sutton_graves.h), NaN for a body without it.
+  const auto& heating = sys.body(body).heating;
+  o[k++] = heating.enabled() ? aero::SuttonGravesHeatRate(heating, s.air.density, s.aero_in.speed)
+                             : nan;
 }
 
 const std::vector<std::string>& ParachuteQuantityNames() {
@@ -152,6 +158,12 @@ Recorder::Recorder(const Model& model) : model_(model) {
     }
     chute_columns_.push_back(ParachuteQuantityNames().size() + 2 * c.legs.size());
   }
+  // Flight-software controllers: on/off, commanded torque, switch-ons so far.
+  for (const auto& c : model.despin) {
+    for (const char* q : {".on", ".torque_N_m", ".activations"}) {
+      columns_.push_back(c.settings().name + q);
+    }
+  }
   xdot_.assign(model.system.state_size(), 0.0);
   row_.assign(columns_.size(), 0.0);
   range_.resize(model.system.body_count());
@@ -178,6 +190,12 @@ const std::vector<double>& Recorder::Fill(double t, const double* x,
   for (size_t p = 0; p < model_.system.parachutes().size(); ++p) {
     ParachuteQuantities(model_.system, p, t, x, d, o);
     o += chute_columns_[p];
+  }
+  for (const auto& c : model_.despin) {
+    const auto& m = d.spin_control[c.index()];
+    *o++ = m.on ? 1.0 : 0.0;
+    *o++ = m.torque;
+    *o++ = static_cast<double>(m.activations);
   }
   ++rows_;
   return row_;

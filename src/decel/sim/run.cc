@@ -70,7 +70,7 @@ class Runner {
         sys_(m.system),
         sink_(sink),
         n_(sys_.state_size()),
-        d_(sys_.InitialDiscreteState(m.events.size())),
+        d_(sys_.InitialDiscreteState(m.events.size(), m.despin.size())),
         rhs_(sys_, d_),
         recorder_(m),
         x_(m.initial_state),
@@ -79,7 +79,8 @@ class Runner {
         g_prev_(m.events.size(), 0.0),
         g1_(m.events.size(), 0.0),
         te_(m.events.size(), 0.0),
-        peaks_(m.system.parachutes().size()) {
+        peaks_(m.system.parachutes().size()),
+        next_tick_(m.despin.size(), std::numeric_limits<double>::quiet_NaN()) {
     const IntegratorSettings& s = m.integrator;
     if (s.method == Method::kRk4) {
       integ_ = std::make_unique<Rk4>(n_);
@@ -450,6 +451,46 @@ class Runner {
     return now.empty() ? false : Fire(now, r);
   }
 
+  // Flight-software ticks (despin controllers): the step is shortened to end on the next
+  // tick, and at a tick each due controller updates the discrete state. A controller that
+  // was just enabled ticks at once. See docs/events.md#despin.
+  void ClampToTick(double* h, double* t1, bool* lands_on_grid) const {
+    for (size_t k = 0; k < next_tick_.size(); ++k) {
+      const double tk = next_tick_[k];
+      if (std::isfinite(tk) && tk > t_ && tk < *t1) {
+        *t1 = tk;
+        *h = tk - t_;
+        *lands_on_grid = false;
+      }
+    }
+  }
+
+  bool RunTicks(RunResult& r) {
+    bool changed = false;
+    for (size_t k = 0; k < m_.despin.size(); ++k) {
+      const events::DespinController& c = m_.despin[k];
+      if (!c.ShouldRun(d_)) continue;
+      if (std::isnan(next_tick_[k]) || t_ >= next_tick_[k]) {
+        changed = c.Tick(sys_, t_, x_.data(), d_) || changed;
+        next_tick_[k] = c.NextTick(t_);
+      }
+    }
+    if (!changed) return false;
+    // The commanded torque changed: restart the integrator here; an event whose condition the
+    // tick made true fires now.
+    sys_.Derivatives(t_, x_.data(), d_, f0_.data());
+    ++extra_evals_;
+    integ_->Reset(t_, x_.data());
+    std::vector<size_t> now;
+    for (size_t j = 0; j < m_.events.size(); ++j) {
+      if (!armed_[j]) continue;
+      const double g = Witness(j, t_, x_.data());
+      if (Crosses(m_.events[j].trigger->direction(), g_prev_[j], g)) now.push_back(j);
+      g_prev_[j] = g;
+    }
+    return !now.empty() && (Fire(now, r) || RunTicks(r));
+  }
+
   bool Fail(RunResult& r, const std::string& why) {
     r.status = RunStatus::kFailed;
     r.reason = why;
@@ -471,10 +512,11 @@ class Runner {
     integ_->Reset(t_, x_.data());
     if (sink_) sink_->Begin(recorder_.columns());
     EmitOutputs(t_, 0.0, t_, true, x_.data());
+    if (RunTicks(r)) return;  // controllers enabled from the start sample before arming
     for (size_t i = 0; i < m_.events.size(); ++i) {
       if (m_.events[i].armed_after < 0) Arm(i);
     }
-    if (FireHolding(r)) return;
+    if (FireHolding(r) || RunTicks(r)) return;
 
     long grid = 0;  // RK4: index of the last grid point reached
     double h = 0.0;
@@ -509,6 +551,7 @@ class Runner {
           t1 = t_ + h;
         }
       }
+      ClampToTick(&h, &t1, &lands_on_grid);
       const StepOutcome out = integ_->Step(rhs_, t_, x_.data(), f0_.data(), h, x1_.data(),
                                            f1_.data());
       if (out.failure) {
@@ -570,7 +613,7 @@ class Runner {
         t_ = t_event;
         ++steps_;
         if (rk4 && lands_on_grid && t_event == t1) ++grid;
-        if (Fire(which, r)) return;
+        if (Fire(which, r) || RunTicks(r)) return;
         continue;
       }
       EmitOutputs(t_, h, t1, true, x1_.data());
@@ -595,6 +638,7 @@ class Runner {
           return;
         }
       }
+      if (RunTicks(r)) return;
     }
     t_ = t_end;
     Emit(t_, x_.data());
@@ -615,6 +659,7 @@ class Runner {
   std::vector<double> g_prev_, g1_, te_;
   std::vector<EventRecord> events_;
   std::vector<ChutePeaks> peaks_;
+  std::vector<double> next_tick_;  ///< per despin controller: its next tick [s], NaN if idle
   double t_ = 0.0;
   double last_row_time_ = -1e300;
   long next_output_ = 0;

@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""Stand-in aerodynamics of the Dragonfly entry vehicle: modified Newtonian flow over a
+4.5 m, 60 deg half-angle sphere-cone forebody (the real aerodatabase is not public; Dragonfly
+POST2 paper section III.G, PHYSICS.md section 6).
+
+Model (Anderson, Hypersonic and High-Temperature Gas Dynamics, 2nd ed., sec. 3.2, eqs. 3.13
+and 3.15): on every forebody panel facing the flow, Cp = Cp_max * (n . v_hat)^2 with n the
+outward normal and v_hat the direction of flight in body axes; Cp = 0 on shadowed panels and on
+the backshell (base pressure neglected). Cp_max is the stagnation-pressure coefficient at each
+Mach number: the Rayleigh pitot formula behind a normal shock for M > 1 (Anderson eq. 3.15;
+1.839 for gamma = 1.4 as M -> infinity) and the isentropic value below M = 1 (-> 1 at M = 0).
+Below about Mach 3 this is only a stand-in: it gives the right trend, not a wind-tunnel CA.
+
+Geometry (stand-ins, docs/dragonfly.md): base radius Rb = 2.25 m, half-angle 60 deg, nose
+radius rn = 1.125 m (rn/D = 0.25), no shoulder radius; centre of mass on the axis
+x_cg = 1.0 m behind the nose (0.22 D; Genesis-like shapes fly with x_cg/D of about 0.2-0.3).
+Reference area pi Rb^2, reference length D. Moments about the CG.
+
+Body axes: x forward (through the heat shield), z down; flight velocity in body axes
+v_hat = (cos a, 0, sin a) for total angle of attack a (pure pitch). CA = -F_x/(q S),
+CN = -F_z/(q S), Cm = M_y/(q S D): the conventions of docs/aerodynamics.md (axisymmetric).
+
+Self-check: at a = 0 the integral must equal the closed form for a spherically blunted cone,
+CA/Cp_max = (1 - sin^4 tc)/2 (rn/Rb)^2 + sin^2 tc (1 - (rn cos tc / Rb)^2).
+Run: python3 examples/dragonfly/make_aero.py  (writes aero.csv beside itself).
+"""
+import math
+import os
+
+import numpy as np
+
+GAMMA = 1.40
+RB, THETA_C, RN, X_CG = 2.25, math.radians(60.0), 1.125, 1.0
+D = 2.0 * RB
+S_REF = math.pi * RB * RB
+
+
+def cp_max(mach):
+    g = GAMMA
+    if mach >= 1.0:  # Rayleigh pitot formula (Anderson eq. 3.15)
+        a = ((g + 1) ** 2 * mach ** 2 / (4 * g * mach ** 2 - 2 * (g - 1))) ** (g / (g - 1))
+        b = (1 - g + 2 * g * mach ** 2) / (g + 1)
+        return 2.0 / (g * mach ** 2) * (a * b - 1.0)
+    if mach <= 0.0:
+        return 1.0
+    return 2.0 / (g * mach ** 2) * ((1 + 0.5 * (g - 1) * mach ** 2) ** (g / (g - 1)) - 1.0)
+
+
+def panels(n_merid=400, n_az=360):
+    """Midpoint panels of the forebody: centre r (x, y, z), outward normal n, area dA."""
+    phi_t = math.pi / 2 - THETA_C  # cap/cone tangency, polar angle from the axis
+    out = []
+    psi = (np.arange(n_az) + 0.5) * 2 * math.pi / n_az
+    dpsi = 2 * math.pi / n_az
+    # Spherical cap: centre of the sphere at x = -rn (nose at x = 0).
+    dphi = phi_t / n_merid
+    for i in range(n_merid):
+        phi = (i + 0.5) * dphi
+        r = RN * math.sin(phi)
+        x = -RN * (1 - math.cos(phi))
+        dA = RN * RN * math.sin(phi) * dphi * dpsi
+        for p in psi:
+            out.append((x, r * math.cos(p), r * math.sin(p),
+                        math.cos(phi), math.sin(phi) * math.cos(p), math.sin(phi) * math.sin(p), dA))
+    # Cone frustum from r_t to Rb.
+    r_t = RN * math.cos(THETA_C)
+    x_t = -RN * (1 - math.sin(THETA_C))
+    L = (RB - r_t) / math.sin(THETA_C)  # slant length (the surface is at tc to the axis)
+    ds = L / n_merid
+    for i in range(n_merid):
+        s = (i + 0.5) * ds
+        r = r_t + s * math.sin(THETA_C)
+        x = x_t - s * math.cos(THETA_C)
+        dA = r * ds * dpsi
+        for p in psi:
+            out.append((x, r * math.cos(p), r * math.sin(p), math.sin(THETA_C),
+                        math.cos(THETA_C) * math.cos(p), math.cos(THETA_C) * math.sin(p), dA))
+    return np.array(out)
+
+
+def coefficients(P, alpha, cpm):
+    v = np.array([math.cos(alpha), 0.0, math.sin(alpha)])
+    n = P[:, 3:6]
+    dot = n @ v
+    cp = np.where(dot > 0.0, cpm * dot * dot, 0.0)
+    f = -(cp * P[:, 6])[:, None] * n  # force / q
+    F = f.sum(axis=0) / S_REF
+    r = P[:, 0:3] - np.array([-X_CG, 0.0, 0.0])
+    M = np.cross(r, f).sum(axis=0) / (S_REF * D)
+    return -F[0], -F[2], M[1]
+
+
+def main():
+    P = panels()
+    closed = ((1 - math.sin(THETA_C) ** 4) / 2 * (RN / RB) ** 2
+              + math.sin(THETA_C) ** 2 * (1 - (RN * math.cos(THETA_C) / RB) ** 2))
+    ca0, cn0, cm0 = coefficients(P, 0.0, 1.0)
+    assert abs(ca0 - closed) < 1e-4 * closed, (ca0, closed)
+    assert abs(cn0) < 1e-9 and abs(cm0) < 1e-9
+    machs = [0.1, 0.5, 0.8, 1.0, 1.2, 1.5, 2.0, 3.0, 5.0, 10.0, 40.0]
+    alphas = [0, 2, 4, 6, 8, 10, 15, 20, 25, 30, 40, 50, 60, 75, 90]
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "aero.csv")
+    with open(path, "w") as f:
+        f.write("# Dragonfly entry vehicle stand-in: modified Newtonian 60 deg sphere-cone, D 4.5 m,\n")
+        f.write("# rn 1.125 m, moments about x_cg = 1.0 m behind the nose; S = pi*2.25^2 m^2, c = 4.5 m.\n")
+        f.write(f"# Generated by make_aero.py (closed-form check at alpha 0: CA/Cpmax = {closed:.6f}).\n")
+        f.write("mach, alpha_total [deg], CA, CN, Cm\n")
+        for m in machs:
+            cpm = cp_max(m)
+            for a in alphas:
+                ca, cn, cm = coefficients(P, math.radians(a), cpm)
+                f.write(f"{m}, {a}, {ca:.6f}, {cn:.6f}, {cm:.6f}\n")
+    print(f"wrote {path}; Cp_max(40) = {cp_max(40.0):.4f}, CA0/Cpmax = {closed:.5f}")
+    for a in (0, 5, 10, 20):
+        print(a, ["%.4f" % c for c in coefficients(P, math.radians(a), cp_max(10.0))])
+
+
+if __name__ == "__main__":
+    main()
