@@ -82,8 +82,8 @@ env::Geodetic System::Geodetic(size_t i, double t, const double* x) const {
   return env_.planet.FixedToGeodetic(env_.planet.FixedToInertial(t).transpose() * p_I);
 }
 
-void System::Sample(size_t i, double t, const double* x, const DiscreteState& d,
-                    BodySample* s) const {
+void System::Sample(size_t i, double t, const double* x, const DiscreteState& d, BodySample* s,
+                    bool with_euler) const {
   const Body& b = bodies_[i];
   const double* xb = x + offsets_[i];
   const env::Planet& planet = env_.planet;
@@ -96,7 +96,7 @@ void System::Sample(size_t i, double t, const double* x, const DiscreteState& d,
   const Vec3 omega_I = planet.AngularVelocity();
   s->p_F = R_IF.transpose() * s->p_I;
   s->geodetic = planet.FixedToGeodetic(s->p_F);
-  const Mat3 R_FN = planet.NedToFixed(s->geodetic.latitude, s->geodetic.longitude);
+  const Mat3 R_FN = planet.NedToFixedAt(s->p_F, s->geodetic);
   const Mat3 R_IN = R_IF * R_FN;
 
   // Planet-relative velocity: v_F = v_I − ω × p_I (in I components), then NED.
@@ -117,7 +117,12 @@ void System::Sample(size_t i, double t, const double* x, const DiscreteState& d,
   if (b.kind == BodyKind::kRigid6Dof) {
     s->R_IB = DcmFromQuatArray(xb + slot::kQuaternion);
     s->w_IB_B = Vec3(xb[slot::kRate], xb[slot::kRate + 1], xb[slot::kRate + 2]);
-    s->euler = Euler321FromDcm(R_IN.transpose() * s->R_IB);
+    if (with_euler) {
+      s->euler = Euler321FromDcm(R_IN.transpose() * s->R_IB);
+    } else {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      s->euler = Euler321{nan, nan, nan};
+    }
     in.v_air_B = s->R_IB.transpose() * v_air_I;
     in.w_air_B = s->w_IB_B - s->R_IB.transpose() * omega_I;
   } else {
@@ -169,8 +174,8 @@ void System::SampleParachute(size_t p, double t, const double* x, const Discrete
   if (mode.phase == ParachutePhase::kStowed) return;
   const bool rigid_vehicle = bodies_[c.vehicle].kind == BodyKind::kRigid6Dof;
   BodySample vs, bs;
-  if (!vehicle) Sample(c.vehicle, t, x, d, &vs);
-  if (!canopy) Sample(c.body, t, x, d, &bs);
+  if (!vehicle) Sample(c.vehicle, t, x, d, &vs, false);
+  if (!canopy) Sample(c.body, t, x, d, &bs, false);
   const BodySample& v = vehicle ? *vehicle : vs;
   const BodySample& b = canopy ? *canopy : bs;
   o.parachute_mass = b.mass;
@@ -379,7 +384,7 @@ void System::Derivatives(double t, const double* x, const DiscreteState& d, doub
     force_I[i].setZero();
     moment_B[i].setZero();
     if (!d.active[i]) continue;
-    Sample(i, t, x, d, &s[i]);
+    Sample(i, t, x, d, &s[i], false);
     m_inertial[i] = m_gravity[i] = s[i].mass;
     if (b.kind == BodyKind::kRigid6Dof) {
       force_I[i] = s[i].R_IB * s[i].aero_out.force_B;

@@ -127,8 +127,10 @@ class System {
   void Derivatives(double t, const double* x, const DiscreteState& d, double* xdot) const;
 
   /// Evaluates body `i` at (t, x) in full (environment, aerodynamics, derived outputs).
-  void Sample(size_t i, double t, const double* x, const DiscreteState& d,
-              BodySample* out) const;
+  /// `with_euler = false` skips the Euler angles (`out->euler` is NaN), which no force needs:
+  /// the derivative and the load tracking take that path.
+  void Sample(size_t i, double t, const double* x, const DiscreteState& d, BodySample* out,
+              bool with_euler = true) const;
 
   /// Geodetic coordinates of body i only (cheap: no environment or aerodynamics).
   env::Geodetic Geodetic(size_t i, double t, const double* x) const;

@@ -140,6 +140,24 @@ Mat3 Planet::NedToFixed(double latitude, double longitude) const {
   return R;
 }
 
+Mat3 Planet::NedToFixedAt(const Vec3& p_F, const Geodetic& g) const {
+  if (shape == PlanetShape::kSphere) {
+    const double R = std::hypot(p_F.x(), p_F.y());
+    const double r = std::hypot(R, p_F.z());
+    if (R > 0.0) {
+      // sin φ = Z/r, cos φ = R/r, sin λ = Y/R, cos λ = X/R (same frame as NedToFixed).
+      const double sphi = p_F.z() / r, cphi = R / r;
+      const double slam = p_F.y() / R, clam = p_F.x() / R;
+      Mat3 M;
+      M << -sphi * clam, -slam, -cphi * clam,  //
+          -sphi * slam, clam, -cphi * slam,    //
+          cphi, 0.0, -sphi;
+      return M;
+    }
+  }
+  return NedToFixed(g.latitude, g.longitude);
+}
+
 // R_IF = Rz(ω·t): F and I coincide at t = 0 and F turns about +z at ω.
 Mat3 Planet::FixedToInertial(double t) const {
   if (shape == PlanetShape::kFlat) return Mat3::Identity();

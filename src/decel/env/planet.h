@@ -41,6 +41,10 @@ struct Planet {
   Geodetic FixedToGeodetic(const Vec3& p_F) const;
   /// R_FN: maps local NED components at (lat, lon) to planet-fixed components.
   Mat3 NedToFixed(double latitude, double longitude) const;
+  /// The same R_FN at the planet-fixed point p_F whose geodetic coordinates are `g`
+  /// (= FixedToGeodetic(p_F)). On a sphere the sines and cosines are ratios of p_F's
+  /// components (geodetic = geocentric), without trigonometric calls.
+  Mat3 NedToFixedAt(const Vec3& p_F, const Geodetic& g) const;
   /// R_IF at time t [s]: maps planet-fixed components to inertial ones.
   Mat3 FixedToInertial(double t) const;
   /// Angular velocity of F relative to I, in I (and F) components: (0, 0, rotation_rate).

@@ -197,13 +197,13 @@ class Runner {
       f[4] = TensionAt(p, t0, h, 1.0);
       pk.cache_time = t0 + h;
       pk.cache_value = f[4];
+      const bool settled = pk.snatch_found && pk.past_snatch;
       {
         // Far below every record after the snatch transient, the ends (well below: 80 %) or
         // the ends and the middle (90 %) are enough; otherwise five samples and refinement.
         const size_t st0 = static_cast<size_t>(std::max(d_.chutes[p].stage, 0));
         const double srec = st0 < pk.stage_max.size() ? pk.stage_max[st0] : 0.0;
         const double rec = std::min({pk.max_force, srec, pk.opening_force});
-        const bool settled = pk.snatch_found && pk.past_snatch;
         const bool far = settled && std::max(f[0], f[4]) < 0.8 * rec;
         f[2] = far ? std::max(f[0], f[4]) : TensionAt(p, t0, h, 0.5);
         const double top = std::max({f[0], f[2], f[4]});
@@ -214,8 +214,21 @@ class Runner {
           continue;
         }
       }
-      f[1] = TensionAt(p, t0, h, 0.25);
-      f[3] = TensionAt(p, t0, h, 0.75);
+      // After the snatch transient, a step whose three samples lie on a parabola without a
+      // maximum inside the step (convex, or its vertex outside [0, 1]) has its largest force at
+      // an end, which is a sample: the quarter points come from that parabola and no
+      // refinement is needed. This is the slow rise of a canopy's load through a long descent
+      // (new records every step, nothing to locate). p(θ) = f0 + b·θ + a·θ².
+      const double pa = 2.0 * (f[0] - 2.0 * f[2] + f[4]);
+      const double pb = 4.0 * f[2] - 3.0 * f[0] - f[4];
+      const bool end_max = settled && !(pa < 0.0 && pb > 0.0 && pb < -2.0 * pa);
+      if (end_max) {
+        f[1] = f[0] + 0.25 * pb + 0.0625 * pa;
+        f[3] = f[0] + 0.75 * pb + 0.5625 * pa;
+      } else {
+        f[1] = TensionAt(p, t0, h, 0.25);
+        f[3] = TensionAt(p, t0, h, 0.75);
+      }
       int jb = 0;
       for (int j = 1; j < 5; ++j) {
         if (f[j] > f[jb]) jb = j;
@@ -231,7 +244,8 @@ class Runner {
       const double stage_record = st_now < pk.stage_max.size() ? pk.stage_max[st_now] : 0.0;
       const double record = std::min({pk.max_force, stage_record,
                                       pk.past_snatch ? pk.opening_force : 0.0});
-      const bool refine = !pk.snatch_found || !pk.past_snatch || fm >= 0.98 * record;
+      const bool refine =
+          !end_max && (!pk.snatch_found || !pk.past_snatch || fm >= 0.98 * record);
       double center = th, half = 0.25, fl, fc, fr;
       if (!refine) {
         fl = fc = fr = 0.0;  // no refinement: the largest sample stands
