@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <vector>
 #endif
 
 namespace decel::sim {
@@ -56,9 +57,10 @@ class Cvode final : public Integrator {
     t_ = t;
   }
 
-  StepOutcome Step(const decel::sim::Rhs& f, double t, const double*, const double*, double h,
+  StepOutcome Step(const decel::sim::Rhs& f, double t, const double* x0, const double*, double h,
                    double* x1, double*, bool) override {
     rhs_ = &f;
+    std::copy(x0, x0 + n_, x0_.begin());
     CVodeSetUserData(mem_, this);
     CVodeSetStopTime(mem_, t + h);
     double t_reached = t;
@@ -83,6 +85,15 @@ class Cvode final : public Integrator {
   }
 
   void Dense(double theta, double* out) const override {
+    // The step's ends are states CVODE holds exactly: no interpolation (CVodeGetDky).
+    if (theta >= 1.0) {
+      std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, out);
+      return;
+    }
+    if (theta <= 0.0) {
+      std::copy(x0_.begin(), x0_.end(), out);
+      return;
+    }
     const double t = last_t_ + theta * last_h_;
     if (CVodeGetDky(mem_, t, 0, dky_) == CV_SUCCESS) {
       std::copy(N_VGetArrayPointer(dky_), N_VGetArrayPointer(dky_) + n_, out);
@@ -99,6 +110,7 @@ class Cvode final : public Integrator {
   }
 
   CvodeSettings s_;
+  std::vector<double> x0_ = std::vector<double>(n_);  // start of the last step
   SUNContext ctx_ = nullptr;
   N_Vector y_ = nullptr, dky_ = nullptr;
   SUNMatrix A_ = nullptr;

@@ -139,7 +139,9 @@ class Runner {
     while (true) {
       const double to = OutputTime(next_output_);
       if (to > tb || (!include_end && to >= tb)) break;
-      if (to == tb) {
+      if (!sink_) {
+        // Nothing records rows (Emit would return at once): no dense output either.
+      } else if (to == tb) {
         Emit(to, x_end);
       } else {
         const double th = h_step > 0.0 ? (to - t_step) / h_step : 1.0;
