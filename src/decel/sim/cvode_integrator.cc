@@ -8,6 +8,8 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 #endif
@@ -48,10 +50,16 @@ class Cvode final : public Integrator {
       CVodeInit(mem_, &Cvode::Rhs, t, y_);
       CVodeSStolerances(mem_, s_.rtol, s_.atol);
       CVodeSetLinearSolver(mem_, ls_, A_);
+      CVodeSetJacFn(mem_, &Cvode::Jacobian);
       CVodeSetMaxNumSteps(mem_, s_.max_internal_steps);
       CVodeSetMaxOrd(mem_, s_.max_order);
       initialised_ = true;
     } else {
+      // ReInit zeroes CVODE's counters: keep what was counted before it.
+      long nfe = 0, nfe_ls = 0;
+      CVodeGetNumRhsEvals(mem_, &nfe);
+      CVodeGetNumLinRhsEvals(mem_, &nfe_ls);
+      counted_before_reinit_ += nfe + nfe_ls;
       CVodeReInit(mem_, t, y_);
     }
     t_ = t;
@@ -75,7 +83,7 @@ class Cvode final : public Integrator {
     long nfe = 0, nfe_ls = 0;
     CVodeGetNumRhsEvals(mem_, &nfe);
     CVodeGetNumLinRhsEvals(mem_, &nfe_ls);
-    evaluations_ = nfe + nfe_ls;
+    evaluations_ = counted_before_reinit_ + nfe + nfe_ls + jacobian_evaluations_;
     out.h_taken = t_reached - t;
     out.h_next = h;
     last_t_ = t;
@@ -103,6 +111,37 @@ class Cvode final : public Integrator {
   }
 
  private:
+  // Dense Jacobian by forward differences, CVODE's increment with one change: the magnitude
+  // |y_j| in δ_j = √ε·max(|y_j|, 1/w_j) (w the error weight) is capped at 1e3 (SI units).
+  // Positions are measured from the planet's centre: on Titan |p| ≈ 2.6e6 m gives CVODE's
+  // δ ≈ 4 cm, more than the static stretch of a bridle leg under a Huygens canopy (≈ 0.5 mm),
+  // so the quotient saw legs go slack and the Newton iteration kept failing (Huygens
+  // multi-body to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with this one). With
+  // the cap δ ≤ 15 µm for positions, still 3e4 ulps of p; other states are unchanged.
+  static int Jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user,
+                      N_Vector tmp1, N_Vector tmp2, N_Vector) {
+    auto* self = static_cast<Cvode*>(user);
+    double* yd = N_VGetArrayPointer(y);
+    const double* f0 = N_VGetArrayPointer(fy);
+    double* f1 = N_VGetArrayPointer(tmp1);
+    CVodeGetErrWeights(self->mem_, tmp2);
+    const double* w = N_VGetArrayPointer(tmp2);
+    const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
+    const size_t n = self->n_;
+    for (size_t j = 0; j < n; ++j) {
+      const double yj = yd[j];
+      const double inc = srur * std::max(std::min(std::abs(yj), 1e3), 1.0 / w[j]);
+      yd[j] = yj + inc;
+      const double dy = yd[j] - yj;  // the increment actually represented
+      self->rhs_->Eval(t, yd, f1);
+      yd[j] = yj;
+      double* col = SUNDenseMatrix_Column(J, static_cast<sunindextype>(j));
+      for (size_t i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) / dy;
+    }
+    self->jacobian_evaluations_ += static_cast<long>(n);
+    return 0;
+  }
+
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Cvode*>(user);
     self->rhs_->Eval(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
@@ -118,6 +157,8 @@ class Cvode final : public Integrator {
   void* mem_ = nullptr;
   const decel::sim::Rhs* rhs_ = nullptr;
   bool initialised_ = false;
+  long counted_before_reinit_ = 0;  // CVODE's derivative calls before the last ReInit
+  long jacobian_evaluations_ = 0;  // derivative calls of Jacobian (all runs of this object)
   double t_ = 0.0;
 };
 
