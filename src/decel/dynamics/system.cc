@@ -403,6 +403,8 @@ void System::Derivatives(double t, const double* x, const DiscreteState& d, doub
     fs[0] = fs[1] = fs[2] = 0.0;
     const auto phase = d.chutes[p].phase;
     if (phase == decelerator::ParachutePhase::kStowed) continue;
+    // A released canopy no longer simulated acts on nothing.
+    if (phase == decelerator::ParachutePhase::kReleased && !d.active[c.body]) continue;
     ParachuteSample ps;
     SampleParachute(p, t, x, d, d.active[c.vehicle] ? &s[c.vehicle] : nullptr,
                     d.active[c.body] ? &s[c.body] : nullptr, &ps);
