@@ -145,8 +145,10 @@ class System {
   void Derivatives(double t, const double* x, const DiscreteState& d, double* xdot) const;
 
   /// Evaluates body `i` at (t, x) in full (environment, aerodynamics, derived outputs).
-  void Sample(size_t i, double t, const double* x, const DiscreteState& d,
-              BodySample* out) const;
+  /// `with_euler = false` skips the Euler angles (`out->euler` is NaN), which no force needs:
+  /// the derivative and the load tracking take that path.
+  void Sample(size_t i, double t, const double* x, const DiscreteState& d, BodySample* out,
+              bool with_euler = true) const;
 
   /// Sensed (non-gravitational specific) acceleration of body i at its CG, inertial axes
   /// [m/s²]: v̇ − g, what an ideal accelerometer at the CG reads (aerodynamics, parachutes,
