@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "decel/io/deck.h"
+#include "decel/sim/cvode_integrator.h"
 #include "decel/sim/memory_history.h"
 #include "decel/sim/run.h"
 #include "support/run_deck.h"
@@ -55,6 +56,25 @@ TEST(Huygens, MultiBodyMainInflationCarriesTheLargestLineForce) {
 
 namespace decel {
 namespace {
+
+// The whole multi-body descent (the deck's CVODE BDF; ~10 s): touchdown and impact speed
+// against the flight, and the two parachute models' descent times within 1 % of each other.
+TEST(Huygens, MultiBodyWholeDescentMatchesTheFlightAndTheSimpleModel) {
+  if (!sim::HaveCvode()) GTEST_SKIP() << "built without SUNDIALS: the deck uses method: bdf";
+  auto run = [](const std::string& deck_name) {
+    auto deck = io::LoadDeck(kDir + deck_name);
+    sim::MemoryHistory h;
+    const sim::RunResult r = sim::Run(*deck.model, &h);
+    EXPECT_EQ(r.status, sim::RunStatus::kTerminated) << r.reason;
+    return std::pair(EventTime(r, "probe.ground_impact"), h.at(h.rows() - 1, "probe.speed_m_s"));
+  };
+  const auto [t_multi, v_multi] = run("huygens.yaml");
+  const auto [t_simple, v_simple] = run("huygens_simple.yaml");
+  EXPECT_NEAR(t_multi, 8869.8, 0.03 * 8869.8);
+  EXPECT_NEAR(v_multi, 4.54, 0.05 * 4.54);
+  EXPECT_NEAR(t_multi, t_simple, 0.01 * t_simple);
+  (void)v_simple;
+}
 
 // The two parachute models descend alike: over T0 to T0 + 1000 s (main, shield release,
 // stabiliser) the altitude lost agrees within 1 %.

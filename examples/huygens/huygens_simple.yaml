@@ -7,3 +7,5 @@ parachutes:
   - {include: parachutes/pilot.yaml, model: simple}
   - {include: parachutes/main.yaml, model: simple}
   - {include: parachutes/stabiliser.yaml, model: simple}
+# Without legs the simple model is not stiff: explicit DOPRI5 is 5x faster than BDF here.
+integrator: {method: dopri5, rtol: 1e-7, atol: 1e-6, max_step: 2 s}

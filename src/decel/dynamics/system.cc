@@ -76,6 +76,22 @@ double System::BodyMass(size_t i, const double* x, const DiscreteState& d) const
   return m;
 }
 
+bool System::StateInert(size_t j, const DiscreteState& d) const {
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    if (j < offsets_[i] || j >= offsets_[i] + bodies_[i].state_size()) continue;
+    if (d.active[i]) return false;
+    for (size_t p = 0; p < parachutes_.size(); ++p) {
+      const auto phase = d.chutes[p].phase;
+      if (parachutes_[p].body == i && (phase == decelerator::ParachutePhase::kDeploying ||
+                                       phase == decelerator::ParachutePhase::kInflating)) {
+        return false;
+      }
+    }
+    return true;
+  }
+  return false;  // a parachute's own states
+}
+
 env::Geodetic System::Geodetic(size_t i, double t, const double* x) const {
   const double* xb = x + offsets_[i] + slot::kPosition;
   const Vec3 p_I(xb[0], xb[1], xb[2]);

@@ -114,6 +114,9 @@ class System {
   size_t state_size() const { return state_size_; }
   size_t body_count() const { return bodies_.size(); }
   size_t offset(size_t body) const { return offsets_[body]; }
+  /// True if state component j belongs to a body that is inactive and is not the body of a
+  /// parachute being deployed or inflated: Derivatives neither moves it nor reads it.
+  bool StateInert(size_t j, const DiscreteState& d) const;
   const Body& body(size_t i) const { return bodies_[i]; }
   const std::vector<Body>& bodies() const { return bodies_; }
   const Environment& environment() const { return env_; }

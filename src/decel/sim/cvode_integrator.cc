@@ -129,16 +129,21 @@ class Cvode final : public Integrator {
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
     const size_t n = self->n_;
     for (size_t j = 0; j < n; ++j) {
+      double* col = SUNDenseMatrix_Column(J, static_cast<sunindextype>(j));
+      if (self->rhs_->Inert(j)) {
+        // A body not simulated now (a released canopy): a zero column, no evaluation.
+        std::fill(col, col + n, 0.0);
+        continue;
+      }
       const double yj = yd[j];
       const double inc = srur * std::max(std::min(std::abs(yj), 1e3), 1.0 / w[j]);
       yd[j] = yj + inc;
       const double dy = yd[j] - yj;  // the increment actually represented
       self->rhs_->Eval(t, yd, f1);
       yd[j] = yj;
-      double* col = SUNDenseMatrix_Column(J, static_cast<sunindextype>(j));
       for (size_t i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) / dy;
+      ++self->jacobian_evaluations_;
     }
-    self->jacobian_evaluations_ += static_cast<long>(n);
     return 0;
   }
 

@@ -18,6 +18,13 @@ class Rhs {
  public:
   virtual ~Rhs() = default;
   virtual void Eval(double t, const double* x, double* xdot) const = 0;
+  /// True if state component j is inert under the current discrete state: its derivative is
+  /// zero and no derivative depends on it (a body not simulated now), so its Jacobian row and
+  /// column are zero. An implicit integrator may skip it; false is always safe.
+  virtual bool Inert(size_t j) const {
+    (void)j;
+    return false;
+  }
 };
 
 struct StepOutcome {

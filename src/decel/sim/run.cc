@@ -32,6 +32,7 @@ class SystemRhs final : public Rhs {
   void Eval(double t, const double* x, double* xdot) const override {
     sys_.Derivatives(t, x, d_, xdot);
   }
+  bool Inert(size_t j) const override { return sys_.StateInert(j, d_); }
 
  private:
   const dynamics::System& sys_;
