@@ -1,8 +1,8 @@
 # Huygens landing ellipse with only the atmosphere dispersed (the Huygens paper's Fig. 16):
-# the simple parachute model (examples/huygens/huygens_simple.yaml; ~1.5 s a case), the HASI
+# the simple parachute model (examples/huygens/huygens_simple.yaml; ~0.4 s a case), the HASI
 # density scaled by one normal factor per case (σ = 5 %, truncated at ±15 %, ASSUMED — the
 # papers give the dispersion only as figures). Run: build/release/decel mc examples/monte_carlo/huygens_ellipse.yaml
-#   -o out/huygens_ellipse   (100 cases: about 1.5 min on 2 cores)
+#   -o out/huygens_ellipse   (100 cases: about 25 s on 2 cores; 10,000: 45 min, bench/README.md)
 include: ../huygens/huygens_simple.yaml
 name: huygens_ellipse
 atmosphere:
