@@ -4,7 +4,7 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
@@ -26,7 +26,26 @@ class Cvode final : public Integrator {
     y_ = N_VNew_Serial(static_cast<sunindextype>(n), ctx_);
     dky_ = N_VNew_Serial(static_cast<sunindextype>(n), ctx_);
     A_ = SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n), ctx_);
-    ls_ = SUNLinSol_Dense(y_, A_, ctx_);
+    // The Newton matrix M = I − γJ is solved by Decel's own dense LU on the states that are
+    // not inert (see Factor): CVODE still forms M in A_.
+    ls_ = SUNLinSolNewEmpty(ctx_);
+    if (ls_) {
+      ls_->content = this;
+      ls_->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+      ls_->ops->setup = [](SUNLinearSolver S, SUNMatrix A) {
+        return static_cast<Cvode*>(S->content)->Factor(A);
+      };
+      ls_->ops->solve = [](SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+        static_cast<Cvode*>(S->content)->SolveFactored(N_VGetArrayPointer(b),
+                                                       N_VGetArrayPointer(x));
+        return 0;
+      };
+      ls_->ops->free = [](SUNLinearSolver S) {
+        SUNLinSolFreeEmpty(S);
+        return 0;
+      };
+    }
+    active_.reserve(n);
     mem_ = CVodeCreate(CV_BDF, ctx_);
     if (!y_ || !dky_ || !A_ || !ls_ || !mem_) throw std::runtime_error("CVODE set-up failed");
   }
@@ -111,6 +130,60 @@ class Cvode final : public Integrator {
   }
 
  private:
+  // LU with partial pivoting of M restricted to the states that are not inert (an inactive
+  // body's rows and columns of M are those of the identity: its J rows and columns are zero).
+  // Under the Huygens stabiliser that is 41 of 67 states, and the dense LU and its solves,
+  // which were half of the multi-body run's time at full size, cost (41/67)³ and (41/67)².
+  // Buffers are sized at construction: no allocation here. Returns 1 (recoverable: CVODE
+  // retries with a smaller step) for a singular matrix.
+  int Factor(SUNMatrix A) {
+    active_.clear();
+    for (size_t j = 0; j < n_; ++j) {
+      if (!rhs_ || !rhs_->Inert(j)) active_.push_back(j);
+    }
+    const size_t k = active_.size();
+    for (size_t c = 0; c < k; ++c) {
+      const double* col = SUNDenseMatrix_Column(A, static_cast<sunindextype>(active_[c]));
+      for (size_t r = 0; r < k; ++r) lu_[c * k + r] = col[active_[r]];
+    }
+    for (size_t p = 0; p < k; ++p) {
+      size_t piv = p;
+      for (size_t r = p + 1; r < k; ++r) {
+        if (std::abs(lu_[p * k + r]) > std::abs(lu_[p * k + piv])) piv = r;
+      }
+      pivots_[p] = piv;
+      if (lu_[p * k + piv] == 0.0) return 1;
+      if (piv != p) {
+        for (size_t c = 0; c < k; ++c) std::swap(lu_[c * k + p], lu_[c * k + piv]);
+      }
+      const double inv = 1.0 / lu_[p * k + p];
+      for (size_t r = p + 1; r < k; ++r) lu_[p * k + r] *= inv;
+      for (size_t c = p + 1; c < k; ++c) {
+        const double f = lu_[c * k + p];
+        if (f == 0.0) continue;
+        for (size_t r = p + 1; r < k; ++r) lu_[c * k + r] -= lu_[p * k + r] * f;
+      }
+    }
+    return 0;
+  }
+  // x = M⁻¹ b with the factors of Factor (x and b may be the same array).
+  void SolveFactored(const double* b, double* x) {
+    const size_t k = active_.size();
+    for (size_t r = 0; r < k; ++r) work_[r] = b[active_[r]];
+    if (x != b) std::copy(b, b + n_, x);  // inert states: M is the identity there
+    for (size_t p = 0; p < k; ++p) std::swap(work_[p], work_[pivots_[p]]);
+    for (size_t c = 0; c < k; ++c) {
+      const double w = work_[c];
+      for (size_t r = c + 1; r < k; ++r) work_[r] -= lu_[c * k + r] * w;
+    }
+    for (size_t c = k; c-- > 0;) {
+      work_[c] /= lu_[c * k + c];
+      const double w = work_[c];
+      for (size_t r = 0; r < c; ++r) work_[r] -= lu_[c * k + r] * w;
+    }
+    for (size_t r = 0; r < k; ++r) x[active_[r]] = work_[r];
+  }
+
   // Dense Jacobian by forward differences, CVODE's increment with one change: the magnitude
   // |y_j| in δ_j = √ε·max(|y_j|, 1/w_j) (w the error weight) is capped at 1e3 (SI units).
   // Positions are measured from the planet's centre: on Titan |p| ≈ 2.6e6 m gives CVODE's
@@ -154,6 +227,10 @@ class Cvode final : public Integrator {
   }
 
   CvodeSettings s_;
+  std::vector<size_t> active_;                                 // states solved by the LU
+  std::vector<double> lu_ = std::vector<double>(n_ * n_);      // factors, column-major k×k
+  std::vector<size_t> pivots_ = std::vector<size_t>(n_);       // row swapped with row p
+  std::vector<double> work_ = std::vector<double>(n_);
   std::vector<double> x0_ = std::vector<double>(n_);  // start of the last step
   SUNContext ctx_ = nullptr;
   N_Vector y_ = nullptr, dky_ = nullptr;
