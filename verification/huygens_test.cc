@@ -17,8 +17,8 @@ namespace {
 
 const std::string kDir = std::string(DECEL_SOURCE_DIR) + "/examples/huygens/";
 
-using decel::test_support::Metric;
 using decel::test_support::EventTime;
+using decel::test_support::Metric;
 
 TEST(Huygens, SimpleModelTouchdownAndImpactSpeedMatchTheFlight) {
   auto deck = io::LoadDeck(kDir + "huygens_simple.yaml");

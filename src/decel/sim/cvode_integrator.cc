@@ -36,8 +36,8 @@ class Cvode final : public Integrator {
         return static_cast<Cvode*>(S->content)->Factor(A);
       };
       ls_->ops->solve = [](SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-        static_cast<Cvode*>(S->content)->SolveFactored(N_VGetArrayPointer(b),
-                                                       N_VGetArrayPointer(x));
+        static_cast<Cvode*>(S->content)
+            ->SolveFactored(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
         return 0;
       };
       ls_->ops->free = [](SUNLinearSolver S) {
@@ -227,9 +227,9 @@ class Cvode final : public Integrator {
   }
 
   CvodeSettings s_;
-  std::vector<size_t> active_;                                 // states solved by the LU
-  std::vector<double> lu_ = std::vector<double>(n_ * n_);      // factors, column-major k×k
-  std::vector<size_t> pivots_ = std::vector<size_t>(n_);       // row swapped with row p
+  std::vector<size_t> active_;                             // states solved by the LU
+  std::vector<double> lu_ = std::vector<double>(n_ * n_);  // factors, column-major k×k
+  std::vector<size_t> pivots_ = std::vector<size_t>(n_);   // row swapped with row p
   std::vector<double> work_ = std::vector<double>(n_);
   std::vector<double> x0_ = std::vector<double>(n_);  // start of the last step
   SUNContext ctx_ = nullptr;
@@ -240,7 +240,7 @@ class Cvode final : public Integrator {
   const decel::sim::Rhs* rhs_ = nullptr;
   bool initialised_ = false;
   long counted_before_reinit_ = 0;  // CVODE's derivative calls before the last ReInit
-  long jacobian_evaluations_ = 0;  // derivative calls of Jacobian (all runs of this object)
+  long jacobian_evaluations_ = 0;   // derivative calls of Jacobian (all runs of this object)
   double t_ = 0.0;
 };
 

@@ -29,8 +29,8 @@ class Rhs {
 
 struct StepOutcome {
   bool accepted = true;
-  double error = 0.0;   ///< scaled error norm (DOPRI5), 0 for RK4
-  double h_next = 0.0;  ///< proposed next step
+  double error = 0.0;    ///< scaled error norm (DOPRI5), 0 for RK4
+  double h_next = 0.0;   ///< proposed next step
   double h_taken = 0.0;  ///< the step actually taken (self-stepping integrators may stop short)
   const char* failure = nullptr;  ///< set when the integrator cannot go on (the run fails)
 };
@@ -73,8 +73,8 @@ class Integrator {
 class Rk4 final : public Integrator {
  public:
   explicit Rk4(size_t n);
-  StepOutcome Step(const Rhs& f, double t, const double* x, const double* f0, double h,
-                   double* x1, double* f1, bool force_accept = false) override;
+  StepOutcome Step(const Rhs& f, double t, const double* x, const double* f0, double h, double* x1,
+                   double* f1, bool force_accept = false) override;
   void Dense(double theta, double* out) const override;
   int order() const override { return 4; }
 
@@ -96,8 +96,8 @@ struct Dopri5Settings {
 class Dopri5 final : public Integrator {
  public:
   Dopri5(size_t n, Dopri5Settings s);
-  StepOutcome Step(const Rhs& f, double t, const double* x, const double* f0, double h,
-                   double* x1, double* f1, bool force_accept = false) override;
+  StepOutcome Step(const Rhs& f, double t, const double* x, const double* f0, double h, double* x1,
+                   double* f1, bool force_accept = false) override;
   void Dense(double theta, double* out) const override;
   int order() const override { return 5; }
   /// Hairer's starting step (Solving ODEs I, §II.4, "starting step size").
