@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -19,42 +20,21 @@ namespace decel::sim {
 #ifdef DECEL_HAVE_SUNDIALS
 namespace {
 
+// CVODE integrates only the states that are not inert (Rhs::Inert: bodies not simulated now,
+// such as released canopies, whose derivative is zero and which no derivative reads): their
+// values are held in full_ and the compact CVODE vector is re-made, at the right size, when
+// the run loop resets the integrator after an event. Under the Huygens stabiliser that is 41
+// of 67 states, and CVODE's dense-matrix copies, its weighted norms and the LU all shrink with
+// it. Nothing is allocated in a step; CVODE's memory is re-created only when the number of
+// active states changes at an event.
 class Cvode final : public Integrator {
  public:
   Cvode(size_t n, const CvodeSettings& s) : Integrator(n), s_(s) {
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw std::runtime_error("SUNContext_Create");
-    y_ = N_VNew_Serial(static_cast<sunindextype>(n), ctx_);
-    dky_ = N_VNew_Serial(static_cast<sunindextype>(n), ctx_);
-    A_ = SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n), ctx_);
-    // The Newton matrix M = I − γJ is solved by Decel's own dense LU on the states that are
-    // not inert (see Factor): CVODE still forms M in A_.
-    ls_ = SUNLinSolNewEmpty(ctx_);
-    if (ls_) {
-      ls_->content = this;
-      ls_->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
-      ls_->ops->setup = [](SUNLinearSolver S, SUNMatrix A) {
-        return static_cast<Cvode*>(S->content)->Factor(A);
-      };
-      ls_->ops->solve = [](SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-        static_cast<Cvode*>(S->content)
-            ->SolveFactored(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
-        return 0;
-      };
-      ls_->ops->free = [](SUNLinearSolver S) {
-        SUNLinSolFreeEmpty(S);
-        return 0;
-      };
-    }
     active_.reserve(n);
-    mem_ = CVodeCreate(CV_BDF, ctx_);
-    if (!y_ || !dky_ || !A_ || !ls_ || !mem_) throw std::runtime_error("CVODE set-up failed");
   }
   ~Cvode() override {
-    CVodeFree(&mem_);
-    SUNLinSolFree(ls_);
-    SUNMatDestroy(A_);
-    N_VDestroy(dky_);
-    N_VDestroy(y_);
+    Destroy();
     SUNContext_Free(&ctx_);
   }
   Cvode(const Cvode&) = delete;
@@ -64,45 +44,32 @@ class Cvode final : public Integrator {
   int order() const override { return 5; }
 
   void Reset(double t, const double* x) override {
-    std::copy(x, x + n_, N_VGetArrayPointer(y_));
-    if (!initialised_) {
-      CVodeInit(mem_, &Cvode::Rhs, t, y_);
-      CVodeSStolerances(mem_, s_.rtol, s_.atol);
-      CVodeSetLinearSolver(mem_, ls_, A_);
-      CVodeSetJacFn(mem_, &Cvode::Jacobian);
-      CVodeSetMaxNumSteps(mem_, s_.max_internal_steps);
-      CVodeSetMaxOrd(mem_, s_.max_order);
-      initialised_ = true;
-    } else {
-      // ReInit zeroes CVODE's counters: keep what was counted before it.
-      long nfe = 0, nfe_ls = 0;
-      CVodeGetNumRhsEvals(mem_, &nfe);
-      CVodeGetNumLinRhsEvals(mem_, &nfe_ls);
-      counted_before_reinit_ += nfe + nfe_ls;
-      CVodeReInit(mem_, t, y_);
-    }
+    std::copy(x, x + n_, full_.begin());
+    std::copy(x, x + n_, scratch_.begin());
     t_ = t;
+    pending_ = true;  // the active set is taken at the next step, when the Rhs is known
   }
 
   StepOutcome Step(const decel::sim::Rhs& f, double t, const double* x0, const double*, double h,
                    double* x1, double*, bool) override {
     rhs_ = &f;
     std::copy(x0, x0 + n_, x0_.begin());
-    CVodeSetUserData(mem_, this);
+    StepOutcome out;
+    if (pending_ && !Start()) {
+      out.accepted = false;
+      out.failure = "CVODE set-up failed";
+      return out;
+    }
     CVodeSetStopTime(mem_, t + h);
     double t_reached = t;
     const int flag = CVode(mem_, t + h, y_, &t_reached, CV_ONE_STEP);
-    StepOutcome out;
     if (flag < 0) {
       out.accepted = false;
       out.failure = CVodeGetReturnFlagName(flag);
       return out;
     }
-    std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, x1);
-    long nfe = 0, nfe_ls = 0;
-    CVodeGetNumRhsEvals(mem_, &nfe);
-    CVodeGetNumLinRhsEvals(mem_, &nfe_ls);
-    evaluations_ = counted_before_reinit_ + nfe + nfe_ls + jacobian_evaluations_;
+    Scatter(N_VGetArrayPointer(y_), x1);
+    evaluations_ = counted_before_ + CountedNow() + jacobian_evaluations_;
     out.h_taken = t_reached - t;
     out.h_next = h;
     last_t_ = t;
@@ -112,39 +79,120 @@ class Cvode final : public Integrator {
   }
 
   void Dense(double theta, double* out) const override {
-    // The step's ends are states CVODE holds exactly: no interpolation (CVodeGetDky).
-    if (theta >= 1.0) {
-      std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, out);
-      return;
-    }
+    // The step's ends are states held exactly: no interpolation (CVodeGetDky).
     if (theta <= 0.0) {
       std::copy(x0_.begin(), x0_.end(), out);
       return;
     }
-    const double t = last_t_ + theta * last_h_;
-    if (CVodeGetDky(mem_, t, 0, dky_) == CV_SUCCESS) {
-      std::copy(N_VGetArrayPointer(dky_), N_VGetArrayPointer(dky_) + n_, out);
+    if (theta < 1.0 && CVodeGetDky(mem_, last_t_ + theta * last_h_, 0, dky_) == CV_SUCCESS) {
+      Scatter(N_VGetArrayPointer(dky_), out);
     } else {
-      std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, out);
+      Scatter(N_VGetArrayPointer(y_), out);
     }
   }
 
  private:
-  // LU with partial pivoting of M restricted to the states that are not inert (an inactive
-  // body's rows and columns of M are those of the identity: its J rows and columns are zero).
-  // Under the Huygens stabiliser that is 41 of 67 states, and the dense LU and its solves,
-  // which were half of the multi-body run's time at full size, cost (41/67)³ and (41/67)².
-  // Buffers are sized at construction: no allocation here. Returns 1 (recoverable: CVODE
-  // retries with a smaller step) for a singular matrix.
-  int Factor(SUNMatrix A) {
+  // Takes the active set from the Rhs and (re)starts CVODE at (t_, full_) on it.
+  bool Start() {
     active_.clear();
     for (size_t j = 0; j < n_; ++j) {
-      if (!rhs_ || !rhs_->Inert(j)) active_.push_back(j);
+      if (!rhs_->Inert(j)) active_.push_back(j);
     }
     const size_t k = active_.size();
+    if (mem_ && k != k_) {
+      counted_before_ += CountedNow();
+      Destroy();
+    }
+    if (!mem_) {
+      k_ = k;
+      const auto kk = static_cast<sunindextype>(k);
+      y_ = N_VNew_Serial(kk, ctx_);
+      dky_ = N_VNew_Serial(kk, ctx_);
+      A_ = SUNDenseMatrix(kk, kk, ctx_);
+      ls_ = MakeLinearSolver();
+      mem_ = CVodeCreate(CV_BDF, ctx_);
+      if (!y_ || !dky_ || !A_ || !ls_ || !mem_) return false;
+      Gather(full_.data(), N_VGetArrayPointer(y_));
+      if (CVodeInit(mem_, &Cvode::CompactRhs, t_, y_) != CV_SUCCESS) return false;
+      CVodeSStolerances(mem_, s_.rtol, s_.atol);
+      CVodeSetLinearSolver(mem_, ls_, A_);
+      CVodeSetJacFn(mem_, &Cvode::Jacobian);
+      CVodeSetMaxNumSteps(mem_, s_.max_internal_steps);
+      CVodeSetMaxOrd(mem_, s_.max_order);
+      CVodeSetUserData(mem_, this);
+    } else {
+      // ReInit zeroes CVODE's counters: keep what was counted before it.
+      counted_before_ += CountedNow();
+      Gather(full_.data(), N_VGetArrayPointer(y_));
+      if (CVodeReInit(mem_, t_, y_) != CV_SUCCESS) return false;
+    }
+    pending_ = false;
+    return true;
+  }
+
+  void Destroy() {
+    if (mem_) CVodeFree(&mem_);
+    if (ls_) SUNLinSolFree(ls_);
+    if (A_) SUNMatDestroy(A_);
+    if (dky_) N_VDestroy(dky_);
+    if (y_) N_VDestroy(y_);
+    mem_ = nullptr, ls_ = nullptr, A_ = nullptr, dky_ = nullptr, y_ = nullptr;
+  }
+
+  long CountedNow() const {
+    long nfe = 0, nfe_ls = 0;
+    if (mem_) {
+      CVodeGetNumRhsEvals(mem_, &nfe);
+      CVodeGetNumLinRhsEvals(mem_, &nfe_ls);
+    }
+    return nfe + nfe_ls;
+  }
+
+  void Gather(const double* full, double* compact) const {
+    for (size_t r = 0; r < k_; ++r) compact[r] = full[active_[r]];
+  }
+  // A full state: the held inert values with the compact ones in place.
+  void Scatter(const double* compact, double* full) const {
+    std::copy(full_.begin(), full_.end(), full);
+    for (size_t r = 0; r < k_; ++r) full[active_[r]] = compact[r];
+  }
+
+  // f on the compact state: the held inert values stay in scratch_ (no copy per call).
+  void EvalCompact(double t, const double* y, double* ydot) {
+    for (size_t r = 0; r < k_; ++r) scratch_[active_[r]] = y[r];
+    rhs_->Eval(t, scratch_.data(), fscratch_.data());
+    for (size_t r = 0; r < k_; ++r) ydot[r] = fscratch_[active_[r]];
+  }
+
+  // The Newton matrix M = I − γJ (formed by CVODE in A_) is solved by Decel's own dense LU
+  // with partial pivoting; buffers are sized at construction.
+  SUNLinearSolver MakeLinearSolver() {
+    SUNLinearSolver ls = SUNLinSolNewEmpty(ctx_);
+    if (!ls) return nullptr;
+    ls->content = this;
+    ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+    ls->ops->setup = [](SUNLinearSolver S, SUNMatrix A) {
+      return static_cast<Cvode*>(S->content)->Factor(A);
+    };
+    ls->ops->solve = [](SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+      static_cast<Cvode*>(S->content)
+          ->SolveFactored(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+      return 0;
+    };
+    ls->ops->free = [](SUNLinearSolver S) {
+      SUNLinSolFreeEmpty(S);
+      return 0;
+    };
+    return ls;
+  }
+
+  // LU of M with partial pivoting. Returns 1 (recoverable: CVODE retries with a smaller step)
+  // for a singular matrix.
+  int Factor(SUNMatrix A) {
+    const size_t k = k_;
     for (size_t c = 0; c < k; ++c) {
-      const double* col = SUNDenseMatrix_Column(A, static_cast<sunindextype>(active_[c]));
-      for (size_t r = 0; r < k; ++r) lu_[c * k + r] = col[active_[r]];
+      const double* col = SUNDenseMatrix_Column(A, static_cast<sunindextype>(c));
+      std::copy(col, col + k, lu_.begin() + static_cast<std::ptrdiff_t>(c * k));
     }
     for (size_t p = 0; p < k; ++p) {
       size_t piv = p;
@@ -168,9 +216,8 @@ class Cvode final : public Integrator {
   }
   // x = M⁻¹ b with the factors of Factor (x and b may be the same array).
   void SolveFactored(const double* b, double* x) {
-    const size_t k = active_.size();
-    for (size_t r = 0; r < k; ++r) work_[r] = b[active_[r]];
-    if (x != b) std::copy(b, b + n_, x);  // inert states: M is the identity there
+    const size_t k = k_;
+    std::copy(b, b + k, work_.begin());
     for (size_t p = 0; p < k; ++p) std::swap(work_[p], work_[pivots_[p]]);
     for (size_t c = 0; c < k; ++c) {
       const double w = work_[c];
@@ -181,7 +228,7 @@ class Cvode final : public Integrator {
       const double w = work_[c];
       for (size_t r = 0; r < c; ++r) work_[r] -= lu_[c * k + r] * w;
     }
-    for (size_t r = 0; r < k; ++r) x[active_[r]] = work_[r];
+    std::copy(work_.begin(), work_.begin() + static_cast<std::ptrdiff_t>(k), x);
   }
 
   // Dense Jacobian by forward differences, CVODE's increment with one change: the magnitude
@@ -200,36 +247,34 @@ class Cvode final : public Integrator {
     CVodeGetErrWeights(self->mem_, tmp2);
     const double* w = N_VGetArrayPointer(tmp2);
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
-    const size_t n = self->n_;
-    for (size_t j = 0; j < n; ++j) {
+    const size_t k = self->k_;
+    for (size_t j = 0; j < k; ++j) {
       double* col = SUNDenseMatrix_Column(J, static_cast<sunindextype>(j));
-      if (self->rhs_->Inert(j)) {
-        // A body not simulated now (a released canopy): a zero column, no evaluation.
-        std::fill(col, col + n, 0.0);
-        continue;
-      }
       const double yj = yd[j];
       const double inc = srur * std::max(std::min(std::abs(yj), 1e3), 1.0 / w[j]);
       yd[j] = yj + inc;
       const double dy = yd[j] - yj;  // the increment actually represented
-      self->rhs_->Eval(t, yd, f1);
+      self->EvalCompact(t, yd, f1);
       yd[j] = yj;
-      for (size_t i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) / dy;
+      for (size_t i = 0; i < k; ++i) col[i] = (f1[i] - f0[i]) / dy;
       ++self->jacobian_evaluations_;
     }
     return 0;
   }
 
-  static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
-    auto* self = static_cast<Cvode*>(user);
-    self->rhs_->Eval(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  static int CompactRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+    static_cast<Cvode*>(user)->EvalCompact(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
     return 0;
   }
 
   CvodeSettings s_;
-  std::vector<size_t> active_;                             // states solved by the LU
-  std::vector<double> lu_ = std::vector<double>(n_ * n_);  // factors, column-major k×k
-  std::vector<size_t> pivots_ = std::vector<size_t>(n_);   // row swapped with row p
+  std::vector<size_t> active_;   // full-state index of each compact state
+  size_t k_ = 0;                 // number of active states (CVODE's vector length)
+  std::vector<double> full_ = std::vector<double>(n_);      // state at the last reset
+  std::vector<double> scratch_ = std::vector<double>(n_);   // full state for the Rhs
+  std::vector<double> fscratch_ = std::vector<double>(n_);  // full derivative
+  std::vector<double> lu_ = std::vector<double>(n_ * n_);   // factors, column-major k×k
+  std::vector<size_t> pivots_ = std::vector<size_t>(n_);    // row swapped with row p
   std::vector<double> work_ = std::vector<double>(n_);
   std::vector<double> x0_ = std::vector<double>(n_);  // start of the last step
   SUNContext ctx_ = nullptr;
@@ -238,9 +283,9 @@ class Cvode final : public Integrator {
   SUNLinearSolver ls_ = nullptr;
   void* mem_ = nullptr;
   const decel::sim::Rhs* rhs_ = nullptr;
-  bool initialised_ = false;
-  long counted_before_reinit_ = 0;  // CVODE's derivative calls before the last ReInit
-  long jacobian_evaluations_ = 0;   // derivative calls of Jacobian (all runs of this object)
+  bool pending_ = true;
+  long counted_before_ = 0;        // CVODE's derivative calls before the last (re)start
+  long jacobian_evaluations_ = 0;  // derivative calls of the Jacobian (all runs)
   double t_ = 0.0;
 };
 
