@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "decel/core/diagnostics.h"
@@ -15,8 +14,6 @@ namespace {
 
 using test_support::EventTime;
 using test_support::RunDeckText;
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A rigid body at rest (no gravity, no aerodynamics) spinning at p0 about x; I_xx = 100 kg m²;
 // despin torque T = I·(1 deg/s²) = 1.745329 N m, so ṗ = −1 deg/s² while on.

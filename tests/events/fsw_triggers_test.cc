@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "decel/core/diagnostics.h"
@@ -17,7 +16,6 @@ using test_support::EventTime;
 using test_support::RunDeckText;
 
 constexpr double kG = 9.80665;
-constexpr double kPi = std::numbers::pi;
 
 // A point mass without aerodynamics falling from rest at 1000 m over a flat planet with
 // constant g: h(t) = 1000 − g t²/2, v_down = g t. The atmosphere is isothermal exponential,

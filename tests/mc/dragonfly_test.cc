@@ -68,6 +68,7 @@ TEST(Dragonfly, SequenceInOrderAndLanderReleaseLogic) {
   EXPECT_TRUE(h.at(rd, "vehicle.mach") < 1.5 + 1e-6 || std::abs(td - tw - 5.0) < 1e-6);
   // Timers: jettison 120 s after main deploy, despin 30 s later.
   EXPECT_NEAR(EventTime(n.r, "heatshield_jettison") - EventTime(n.r, "main_deploy"), 120.0, 1e-6);
+  EXPECT_NEAR(EventTime(n.r, "despin_start") - EventTime(n.r, "heatshield_jettison"), 30.0, 1e-6);
   // Main deploy where the sensed pressure reaches 112.5 kPa (bias 0): between 4 and 6 km.
   const size_t rm = RowAt(h, EventTime(n.r, "main_deploy"));
   EXPECT_NEAR(h.at(rm, "vehicle.pressure_Pa"), 112.5e3, 1.0);

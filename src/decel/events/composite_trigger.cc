@@ -5,6 +5,16 @@
 #include <stdexcept>
 
 namespace decel::events {
+namespace {
+
+// The witness of `child` as "> 0 when it holds" (−g for a falling trigger).
+double HoldsWitness(const Trigger& child, const dynamics::System& sys, double t, const double* x,
+                    const dynamics::DiscreteState& d) {
+  const double g = child.Witness(sys, t, x, d);
+  return child.direction() == Crossing::kFalling ? -g : g;
+}
+
+}  // namespace
 
 CompositeTrigger::CompositeTrigger(Kind kind, std::vector<std::shared_ptr<const Trigger>> children)
     : kind_(kind), children_(std::move(children)) {
@@ -15,12 +25,6 @@ CompositeTrigger::CompositeTrigger(Kind kind, std::vector<std::shared_ptr<const 
       throw std::invalid_argument("a composite trigger's condition needs a direction");
     }
   }
-}
-
-double CompositeTrigger::HoldsWitness(const Trigger& child, const dynamics::System& sys, double t,
-                                      const double* x, const dynamics::DiscreteState& d) {
-  const double g = child.Witness(sys, t, x, d);
-  return child.direction() == Crossing::kFalling ? -g : g;
 }
 
 double CompositeTrigger::Witness(const dynamics::System& sys, double t, const double* x,

@@ -29,12 +29,8 @@ class CompositeTrigger final : public Trigger {
   double Witness(const dynamics::System& sys, double t, const double* x,
                  const dynamics::DiscreteState& d) const override;
   Crossing direction() const override { return Crossing::kRising; }
-  /// e.g. "all(altitude of lander falls below 1000 m, ...)".
+  /// e.g. "all(altitude of lander falls below 1000 m; ...)".
   std::string Describe() const override;
-
-  /// The witness of `child` as "> 0 when it holds" (−g for a falling trigger).
-  static double HoldsWitness(const Trigger& child, const dynamics::System& sys, double t,
-                             const double* x, const dynamics::DiscreteState& d);
 
  private:
   Kind kind_;

@@ -18,9 +18,8 @@
 namespace decel::events {
 
 struct DespinSettings {
-  std::string name;  ///< history prefix, e.g. "despin"
-  size_t body = 0;   ///< controlled body (rigid 6-DOF)
-  std::string body_name;
+  std::string name;        ///< history prefix, e.g. "despin"
+  size_t body = 0;         ///< controlled body (rigid 6-DOF)
   double period = 0.1;     ///< tick period [s]; ticks at t = k·period
   double on_above = 0.0;   ///< outer deadband half-width [rad/s]
   double off_below = 0.0;  ///< inner deadband half-width [rad/s], ≤ on_above
@@ -31,7 +30,8 @@ struct DespinSettings {
 class DespinController {
  public:
   /// `index` is the controller's slot in DiscreteState::spin_control. Throws
-  /// std::invalid_argument for a non-positive period or torque or off_below > on_above.
+  /// std::invalid_argument for a non-positive period or torque, or unless
+  /// 0 ≤ off_below ≤ on_above.
   DespinController(size_t index, DespinSettings s);
 
   const DespinSettings& settings() const { return s_; }

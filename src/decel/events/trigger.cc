@@ -7,6 +7,10 @@
 #include <numbers>
 
 namespace decel::events {
+namespace {
+// rad → deg, for the descriptions.
+constexpr double ToDeg(double rad) { return rad * 180.0 / std::numbers::pi; }
+}  // namespace
 
 SignalTrigger::SignalTrigger(Signal signal, size_t body, std::string body_name, double threshold,
                              Crossing direction, double bias)
@@ -54,7 +58,7 @@ std::string SignalTrigger::Describe() const {
     case Signal::kSpeed: return fmt::format("airspeed of {} {} {} m/s", body_name_, dir, threshold_);
     case Signal::kTotalAoa:
       return fmt::format("total angle of attack of {} {} {} deg", body_name_, dir,
-                         threshold_ * 180.0 / std::numbers::pi);
+                         ToDeg(threshold_));
     case Signal::kSensedAcceleration:
       return fmt::format("sensed acceleration of {} {} {} m/s^2", body_name_, dir, threshold_);
     case Signal::kPressure:
@@ -65,8 +69,7 @@ std::string SignalTrigger::Describe() const {
     case Signal::kDownVelocity:
       return fmt::format("down velocity of {} {} {} m/s", body_name_, dir, threshold_);
     case Signal::kSpinRate:
-      return fmt::format("spin rate of {} {} {} deg/s", body_name_, dir,
-                         threshold_ * 180.0 / std::numbers::pi);
+      return fmt::format("spin rate of {} {} {} deg/s", body_name_, dir, ToDeg(threshold_));
   }
   return "?";
 }

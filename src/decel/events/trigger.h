@@ -51,8 +51,10 @@ enum class Signal {
 };
 
 /// witness = signal + bias − threshold, for one body (ignored for kTime). `bias` models a
-/// constant sensor error (e.g. the pressure transducer of the Dragonfly main-parachute
-/// trigger, dispersed per Monte Carlo case: the paper's "simple Gaussian noise model").
+/// constant sensor error and is added only to the sensed signals kPressure and
+/// kSensedAcceleration (ignored for the others); e.g. the pressure transducer of the
+/// Dragonfly main-parachute trigger, dispersed per Monte Carlo case: the paper's "simple
+/// Gaussian noise model" (Dragonfly POST2 paper §III.H).
 class SignalTrigger final : public Trigger {
  public:
   SignalTrigger(Signal signal, size_t body, std::string body_name, double threshold,

@@ -511,6 +511,9 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
           despin[k].reader.Error("after", fmt::format("no event named '{}'", despin[k].after));
         }
       }
+      // With errors already reported (ParseDespin checks the same ranges) the deck will not
+      // run: do not report them a second time from the constructor.
+      if (!top.diag().empty()) continue;
       try {
         model->despin.emplace_back(k, st);
       } catch (const std::invalid_argument& e) {

@@ -2,8 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <limits>
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "decel/events/composite_trigger.h"
 
@@ -103,10 +104,7 @@ int ParseTriggerKeys(const MapReader& w, const TriggerContext& ctx,
     size_t k = 0;
     if (w.Has("controller")) {
       const std::string n = w.String("controller");
-      k = names.size();
-      for (size_t i = 0; i < names.size(); ++i) {
-        if (names[i] == n) k = i;
-      }
+      k = static_cast<size_t>(std::find(names.begin(), names.end(), n) - names.begin());
       if (k == names.size()) {
         w.Error("controller", fmt::format("no despin controller named '{}'", n));
         k = 0;
@@ -118,7 +116,8 @@ int ParseTriggerKeys(const MapReader& w, const TriggerContext& ctx,
       *out = std::make_shared<events::TimeSinceDespinTrigger>(k, names[k], v);
     }
   }
-  for (const char* key : {"all", "any"}) {
+  using Kind = events::CompositeTrigger::Kind;
+  for (const auto& [key, kind] : {std::pair{"all", Kind::kAll}, std::pair{"any", Kind::kAny}}) {
     if (!w.Has(key)) continue;
     ++found;
     const DeckNode* list = w.Get(key);
@@ -142,10 +141,7 @@ int ParseTriggerKeys(const MapReader& w, const TriggerContext& ctx,
     }
     if (!ok) continue;
     try {
-      *out = std::make_shared<events::CompositeTrigger>(std::string(key) == "all"
-                                                            ? events::CompositeTrigger::Kind::kAll
-                                                            : events::CompositeTrigger::Kind::kAny,
-                                                        std::move(children));
+      *out = std::make_shared<events::CompositeTrigger>(kind, std::move(children));
     } catch (const std::invalid_argument& e) {
       w.Error(key, e.what());
     }
@@ -157,15 +153,13 @@ void ResolveEventReferences(const std::vector<EventReference>& refs,
                             const std::vector<std::string>& names) {
   for (const auto& r : refs) {
     const std::string& target = r.trigger->event_name();
-    int idx = -1;
-    for (size_t j = 0; j < names.size(); ++j) {
-      if (names[j] == target) idx = static_cast<int>(j);
-    }
-    if (idx < 0 || static_cast<size_t>(idx) == r.owner) {
+    const size_t idx =
+        static_cast<size_t>(std::find(names.begin(), names.end(), target) - names.begin());
+    if (idx == names.size() || idx == r.owner) {
       r.reader.Error("after_event", fmt::format("no other event named '{}'", target));
       continue;
     }
-    r.trigger->set_event(static_cast<size_t>(idx));
+    r.trigger->set_event(idx);
   }
 }
 
@@ -192,11 +186,9 @@ std::vector<DespinSpec> ParseDespin(const MapReader& top, const dynamics::System
       else
         s.body = static_cast<size_t>(i);
     }
-    if (sys.body_count() > s.body) {
-      s.body_name = sys.body(s.body).name;
-      if (sys.body(s.body).kind != dynamics::BodyKind::kRigid6Dof) {
-        r.Error("body", fmt::format("body '{}' must be rigid_6dof to be despun", s.body_name));
-      }
+    if (sys.body_count() > s.body && sys.body(s.body).kind != dynamics::BodyKind::kRigid6Dof) {
+      r.Error("body",
+              fmt::format("body '{}' must be rigid_6dof to be despun", sys.body(s.body).name));
     }
     s.period = r.Quantity("period", dim::kTime, std::nullopt, MapReader::Positive());
     s.on_above = r.Quantity("on_above", dim::kAngularRate, std::nullopt, MapReader::NonNegative());

@@ -24,9 +24,10 @@ struct EventReference {
 struct TriggerContext {
   const dynamics::System* sys = nullptr;
   size_t body = 0;  ///< the event's `body:` (default the first)
-  const std::vector<std::string>* despin_names = nullptr;  ///< despin controllers, in order
-  std::vector<EventReference>* refs = nullptr;             ///< collects nested after_event
-  size_t owner = 0;                                        ///< index of the event being parsed
+  /// Despin controllers, in order (required, may be empty).
+  const std::vector<std::string>* despin_names = nullptr;
+  std::vector<EventReference>* refs = nullptr;  ///< collects nested after_event (optional)
+  size_t owner = 0;                             ///< index of the event being parsed
 };
 
 /// Reads every trigger key of `w` except a top-level `after_event` (which the event compiler
