@@ -12,6 +12,27 @@
 
 namespace decel::dynamics {
 
+namespace {
+
+// A 6-DOF canopy body's attitude and rate at line stretch: its x axis along `x_axis_I` (from
+// the canopy towards the vehicle), y and z completed from the vehicle's body axes (y, or z when
+// y is nearly along x), turning with the inertial rate `w_I` of the vehicle. Writes the
+// quaternion and rate slots of the canopy's state block `xc`.
+void StartCanopyAttitude(const Vec3& x_axis_I, const Mat3& R_IB, const Vec3& w_I, double* xc) {
+  Vec3 ref = R_IB.col(1);
+  if (std::abs(ref.dot(x_axis_I)) > 0.9) ref = R_IB.col(2);
+  const Vec3 z_axis = x_axis_I.cross(ref).normalized();
+  Mat3 R_IC;
+  R_IC.col(0) = x_axis_I;
+  R_IC.col(1) = z_axis.cross(x_axis_I);
+  R_IC.col(2) = z_axis;
+  StoreQuat(Quat(R_IC), xc + slot::kQuaternion);
+  const Vec3 w_C = R_IC.transpose() * w_I;
+  for (int k = 0; k < 3; ++k) xc[slot::kRate + k] = w_C[k];
+}
+
+}  // namespace
+
 System::System(Environment env, std::vector<Body> bodies,
                std::vector<decelerator::Parachute> parachutes, PlanarConstraint planar)
     : env_(std::move(env)),
@@ -606,16 +627,7 @@ double System::LineStretch(size_t p, double t, double* x, DiscreteState& d) cons
     // confluence point (so the legs start at their rest lengths) and spinning with the vehicle.
     const Vec3 p_bag(xc[slot::kPosition], xc[slot::kPosition + 1], xc[slot::kPosition + 2]);
     const Vec3 x_axis = (v.p_I + v.R_IB * c.attach_B - p_bag).normalized();
-    Vec3 ref = v.R_IB.col(1);
-    if (std::abs(ref.dot(x_axis)) > 0.9) ref = v.R_IB.col(2);
-    const Vec3 z_axis = x_axis.cross(ref).normalized();
-    Mat3 R_IC;
-    R_IC.col(0) = x_axis;
-    R_IC.col(1) = z_axis.cross(x_axis);
-    R_IC.col(2) = z_axis;
-    StoreQuat(Quat(R_IC), xc + slot::kQuaternion);
-    const Vec3 w_C = R_IC.transpose() * (v.R_IB * v.w_IB_B);
-    for (int k = 0; k < 3; ++k) xc[slot::kRate + k] = w_C[k];
+    StartCanopyAttitude(x_axis, v.R_IB, v.R_IB * v.w_IB_B, xc);
   }
   if (c.model == decelerator::ParachuteModel::kSimple) {
     // Simple model: the canopy has no body of its own; its mass joins the vehicle.
@@ -714,16 +726,7 @@ void System::PlaceDeployedParachutes(double t, double* x) const {
     }
     if (bodies_[c.body].kind == BodyKind::kRigid6Dof) {
       // Canopy axes as at LineStretch: x from the canopy towards the vehicle.
-      Vec3 ref = v.R_IB.col(1);
-      if (std::abs(ref.dot(u)) > 0.9) ref = v.R_IB.col(2);
-      const Vec3 z_axis = u.cross(ref).normalized();
-      Mat3 R_IC;
-      R_IC.col(0) = u;
-      R_IC.col(1) = z_axis.cross(u);
-      R_IC.col(2) = z_axis;
-      StoreQuat(Quat(R_IC), xc + slot::kQuaternion);
-      const Vec3 w_C = R_IC.transpose() * w_I;
-      for (int k = 0; k < 3; ++k) xc[slot::kRate + k] = w_C[k];
+      StartCanopyAttitude(u, v.R_IB, w_I, xc);
     }
     double* xs = x + chute_offsets_[p];
     xs[0] = c.line_length;  // paid out: BodyMass moves the lines' mass to the vehicle
