@@ -141,6 +141,21 @@ events:
     EXPECT_NE(m.find("despin[0].period"), std::string::npos) << m;
     EXPECT_NE(m.find("must not exceed on_above"), std::string::npos) << m;
   }
+  // Two controllers on one body would overwrite each other's torque.
+  std::string twice = Spinner("1 deg/s", "0.1 s");
+  const size_t at = twice.find("  - name: despin");
+  const std::string block = twice.substr(at, twice.find("integrator:") - at);
+  std::string second = block;
+  second.replace(second.find("name: despin"), 12, "name: despin2");
+  twice.insert(twice.find("integrator:"), second);
+  try {
+    io::LoadDeckFromText(twice, "twice.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("despin[1].body"), std::string::npos) << m;
+    EXPECT_NE(m.find("already has despin controller 'despin'"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

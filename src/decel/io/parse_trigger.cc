@@ -190,6 +190,13 @@ std::vector<DespinSpec> ParseDespin(const MapReader& top, const dynamics::System
       r.Error("body",
               fmt::format("body '{}' must be rigid_6dof to be despun", sys.body(s.body).name));
     }
+    // Each controller owns its body's commanded torque (DiscreteState::command_torque_B).
+    for (const auto& o : out) {
+      if (o.settings.body == s.body && sys.body_count() > s.body) {
+        r.Error("body", fmt::format("body '{}' already has despin controller '{}'",
+                                    sys.body(s.body).name, o.settings.name));
+      }
+    }
     s.period = r.Quantity("period", dim::kTime, std::nullopt, MapReader::Positive());
     s.on_above = r.Quantity("on_above", dim::kAngularRate, std::nullopt, MapReader::NonNegative());
     s.off_below =
