@@ -6,6 +6,7 @@
 
 #include "decel/core/diagnostics.h"
 #include "decel/io/deck.h"
+#include "support/run_deck.h"
 
 namespace decel {
 namespace {
@@ -44,14 +45,7 @@ const char* kGood = R"yaml(    pack_mass: 5 kg
         inflation: {model: dcldyn, time: [0 s, 1 s], volume: [0 m^3, 20 m^3], radius: [0.2 m, 3 m]})yaml";
 
 // The error text of a bad deck ("" if it compiled).
-std::string Errors(const std::string& text) {
-  try {
-    io::LoadDeckFromText(text, "test.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string Errors(const std::string& text) { return test_support::DeckErrors(text); }
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   const size_t i = s.find(from);

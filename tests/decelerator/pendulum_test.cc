@@ -258,15 +258,10 @@ TEST(Pendulum, DeployedAtStartNeedsAFillTimer) {
   std::string text = PendulumDeck({2.0, 20.0, 3.0, 1.0});
   const std::string instant = "inflation: {model: instant}";
   text.replace(text.find(instant), instant.size(), "inflation: {model: growth, fill_constant: 8}");
-  try {
-    io::LoadDeckFromText(text, "pendulum.yaml");
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("pendulum.yaml:"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("deployed_at_start"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("fill_time"), std::string::npos) << msg;
-  }
+  const std::string msg = test_support::DeckErrors(text, "pendulum.yaml");
+  EXPECT_NE(msg.find("pendulum.yaml:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("deployed_at_start"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("fill_time"), std::string::npos) << msg;
 }
 
 }  // namespace

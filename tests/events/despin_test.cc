@@ -133,14 +133,9 @@ events:
   EXPECT_NEAR(o.h.at(row(5.5), "lander.p_deg_s"), 9.5, 1e-7);  // on from 5 s exactly
   std::string bad = Spinner("1 deg/s", "0 s");
   bad.replace(bad.find("off_below: 2 deg/s"), 18, "off_below: 4 deg/s");
-  try {
-    io::LoadDeckFromText(bad, "bad.yaml");
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("despin[0].period"), std::string::npos) << m;
-    EXPECT_NE(m.find("must not exceed on_above"), std::string::npos) << m;
-  }
+  const std::string m = test_support::DeckErrors(bad, "bad.yaml");
+  EXPECT_NE(m.find("despin[0].period"), std::string::npos) << m;
+  EXPECT_NE(m.find("must not exceed on_above"), std::string::npos) << m;
   // Two controllers on one body would overwrite each other's torque.
   std::string twice = Spinner("1 deg/s", "0.1 s");
   const size_t at = twice.find("  - name: despin");
@@ -148,14 +143,9 @@ events:
   std::string second = block;
   second.replace(second.find("name: despin"), 12, "name: despin2");
   twice.insert(twice.find("integrator:"), second);
-  try {
-    io::LoadDeckFromText(twice, "twice.yaml");
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("despin[1].body"), std::string::npos) << m;
-    EXPECT_NE(m.find("already has despin controller 'despin'"), std::string::npos) << m;
-  }
+  const std::string m2 = test_support::DeckErrors(twice, "twice.yaml");
+  EXPECT_NE(m2.find("despin[1].body"), std::string::npos) << m2;
+  EXPECT_NE(m2.find("already has despin controller 'despin'"), std::string::npos) << m2;
 }
 
 }  // namespace

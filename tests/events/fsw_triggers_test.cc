@@ -153,12 +153,7 @@ TEST(FswTriggers, CompositeArmedByAnotherEventFiresWhenItAlreadyHolds) {
 }
 
 std::string DeckErrors(const std::string& text) {
-  try {
-    io::LoadDeckFromText(text, "bad.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::DeckErrors(text, "bad.yaml");
 }
 
 TEST(FswTriggers, BadCompositesAreReportedWithTheirLocation) {

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "decel/io/deck.h"
+#include "support/run_deck.h"
 
 namespace decel {
 namespace {
@@ -26,12 +27,7 @@ end_time: 10 s
 
 // Diagnostics of a deck text ("" if it compiles).
 std::string Errors(const std::string& text) {
-  try {
-    io::LoadDeckFromText(text, "test.yaml", "/tmp");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::DeckErrors(text, "test.yaml", "/tmp");
 }
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {

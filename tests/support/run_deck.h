@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "decel/core/diagnostics.h"
 #include "decel/io/deck.h"
 #include "decel/sim/memory_history.h"
 #include "decel/sim/run.h"
@@ -24,6 +25,18 @@ inline DeckRun RunDeckText(const std::string& text, const std::string& name = "t
   DeckRun o;
   o.r = sim::Run(*deck.model, &o.h);
   return o;
+}
+
+/// The diagnostics of a deck that does not compile, as one text ("" if it compiles); `name`
+/// stands for the file in the messages, `base_dir` resolves its paths.
+inline std::string DeckErrors(const std::string& text, const std::string& name = "test.yaml",
+                              const std::string& base_dir = ".") {
+  try {
+    io::LoadDeckFromText(text, name, base_dir);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 inline double Metric(const sim::RunResult& r, const std::string& name) {
