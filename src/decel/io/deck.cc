@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "decel/io/deck_lookup.h"
 #include "decel/io/parse_aero.h"
 #include "decel/events/parachute_events.h"
 #include "decel/io/parse_env.h"
@@ -127,19 +128,6 @@ void InitialState(const env::Planet& planet, double t0, const Body& body, const 
   // w_IB_B = w_FB_B + R_BI·ω_IF
   const Vec3 w_B = bi.rates_inertial ? bi.rates : Vec3(bi.rates + R_IB.transpose() * w_I);
   for (int k = 0; k < 3; ++k) x[dynamics::slot::kRate + k] = w_B[k];
-}
-
-size_t ResolveBody(const MapReader& r, const dynamics::System& sys, const char* key) {
-  if (!r.Has(key)) return 0;
-  std::string name = r.String(key);
-  int i = sys.FindBody(name);
-  if (i < 0) {
-    std::string list;
-    for (const auto& b : sys.bodies()) list += (list.empty() ? "" : ", ") + b.name;
-    r.Error(key, fmt::format("no body named '{}' (bodies: {})", name, list));
-    return 0;
-  }
-  return static_cast<size_t>(i);
 }
 
 std::shared_ptr<const events::Action> ParseAction(const DeckNode& n, const dynamics::System& sys,

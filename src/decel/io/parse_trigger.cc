@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "decel/events/composite_trigger.h"
+#include "decel/io/deck_lookup.h"
 
 namespace decel::io {
 namespace {
@@ -178,14 +179,7 @@ std::vector<DespinSpec> ParseDespin(const MapReader& top, const dynamics::System
     for (const auto& o : out) {
       if (o.settings.name == s.name) r.Error("name", "duplicate despin controller name");
     }
-    if (r.Has("body")) {
-      const std::string b = r.String("body");
-      const int i = sys.FindBody(b);
-      if (i < 0)
-        r.Error("body", fmt::format("no body named '{}'", b));
-      else
-        s.body = static_cast<size_t>(i);
-    }
+    s.body = ResolveBody(r, sys, "body");
     if (sys.body_count() > s.body && sys.body(s.body).kind != dynamics::BodyKind::kRigid6Dof) {
       r.Error("body",
               fmt::format("body '{}' must be rigid_6dof to be despun", sys.body(s.body).name));
