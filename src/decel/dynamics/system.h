@@ -34,7 +34,6 @@ struct SpinControlMode {
   bool on = false;       ///< torque commanded now
   /// Time the controller last switched off [s]; −∞ while it has never been on.
   double last_off = -std::numeric_limits<double>::infinity();
-  double last_on = std::numeric_limits<double>::quiet_NaN();  ///< last switch-on time [s]
   int activations = 0;  ///< number of switch-ons so far
   double torque = 0.0;  ///< commanded torque about the body x axis now [N·m]
 };

@@ -40,7 +40,6 @@ bool DespinController::Tick(const dynamics::System& sys, double t, const double*
   // Dragonfly §IV.A: outer deadband switches on, inner deadband switches off.
   if (!m.on && std::abs(p) > s_.on_above) {
     m.on = true;
-    m.last_on = t;
     ++m.activations;
   } else if (m.on && std::abs(p) < s_.off_below) {
     m.on = false;

@@ -29,9 +29,8 @@ double SignalTrigger::Witness(const dynamics::System& sys, double t, const doubl
     return sys.SensedAcceleration(body_, t, x, d).norm() + bias_ - threshold_;
   }
   dynamics::BodySample s;
-  sys.Sample(body_, t, x, d, &s);
+  sys.Sample(body_, t, x, d, &s, /*with_euler=*/false);  // no signal here needs them
   switch (signal_) {
-    case Signal::kAltitude: return s.geodetic.altitude - threshold_;
     case Signal::kMach: return s.aero_in.mach - threshold_;
     case Signal::kDynamicPressure: return s.aero_in.qbar - threshold_;
     case Signal::kSpeed: return s.aero_in.speed - threshold_;
@@ -39,6 +38,7 @@ double SignalTrigger::Witness(const dynamics::System& sys, double t, const doubl
     case Signal::kPressure: return s.air.pressure + bias_ - threshold_;
     case Signal::kDownVelocity: return s.v_N.z() - threshold_;
     case Signal::kSpinRate: return s.w_IB_B.x() - threshold_;
+    case Signal::kAltitude:  // answered above, without the environment
     case Signal::kSensedAcceleration:
     case Signal::kTime: break;
   }
