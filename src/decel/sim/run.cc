@@ -131,13 +131,12 @@ class Runner {
     last_row_time_ = t;
     if (!sink_) return;  // nothing records rows: skip their (costly) evaluation
     const auto& row = recorder_.Fill(t, x, d_);
-    if (sink_) sink_->Row(row.data(), row.size());
+    sink_->Row(row.data(), row.size());
   }
 
-  // Rows for output times in (ta, tb) — and tb itself if `include_end` — of the step just
-  // taken from (t_step, h_step), using the integrator's dense output.
-  void EmitOutputs(double t_step, double h_step, double tb, bool include_end,
-                   const double* x_end) {
+  // Rows for the output times of the step just taken, up to tb (and tb itself if
+  // `include_end`, where the state is x_end), using the integrator's dense output.
+  void EmitOutputs(double tb, bool include_end, const double* x_end) {
     while (true) {
       const double to = OutputTime(next_output_);
       if (to > tb || (!include_end && to >= tb)) break;
@@ -146,8 +145,6 @@ class Runner {
       } else if (to == tb) {
         Emit(to, x_end);
       } else {
-        const double th = h_step > 0.0 ? (to - t_step) / h_step : 1.0;
-        (void)th;
         integ_->DenseAt(to, xd_.data());
         Emit(to, xd_.data());
       }
@@ -528,7 +525,7 @@ class Runner {
     ++extra_evals_;
     integ_->Reset(t_, x_.data());
     if (sink_) sink_->Begin(recorder_.columns());
-    EmitOutputs(t_, 0.0, t_, true, x_.data());
+    EmitOutputs(t_, true, x_.data());
     if (RunTicks(r)) return;  // controllers enabled from the start sample before arming
     for (size_t i = 0; i < m_.events.size(); ++i) {
       if (m_.events[i].armed_after < 0) Arm(i);
@@ -614,7 +611,7 @@ class Runner {
         const double he = t_event - t_;
         if (he > 0.0 && self_stepping) {
           integ_->DenseAt(t_event, xe_.data());
-          EmitOutputs(t_, he, t_event, false, xe_.data());
+          EmitOutputs(t_event, false, xe_.data());
           TrackPeaks(t_, he);
           x_ = xe_;
         } else if (he > 0.0) {
@@ -623,7 +620,7 @@ class Runner {
             Fail(r, fmt::format("the state became non-finite at t = {} s", t_event));
             return;
           }
-          EmitOutputs(t_, he, t_event, false, xe_.data());
+          EmitOutputs(t_event, false, xe_.data());
           TrackPeaks(t_, he);
           x_ = xe_;
         }
@@ -633,7 +630,7 @@ class Runner {
         if (Fire(which, r) || RunTicks(r)) return;
         continue;
       }
-      EmitOutputs(t_, h, t1, true, x1_.data());
+      EmitOutputs(t1, true, x1_.data());
       TrackPeaks(t_, h);
       TrackSteady(t_, h);
       std::swap(x_, x1_);
