@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "decel/decelerator/added_mass.h"
 #include "decel/decelerator/connector_law.h"
@@ -112,6 +114,89 @@ TEST(MultiBody, DcldynAddedMassOnTheCanopy) {
   EXPECT_NEAR(h.at(row, "chute.apparent_mass_kg"), am.apparent, 1e-9 * am.apparent);
   const double analytic = std::sqrt(2.0 * 120.0 * 9.80665 / (1.2 * 15.0));
   EXPECT_NEAR(h.at(h.RowAt(120.0), "payload.v_down_m_s") / analytic, 1.0, 1e-3);
+}
+
+// The stiff part of the derivative (System::StiffDerivatives), which the BDF integrator's
+// Newton matrix re-differences between full Jacobians (docs/integrators.md "Jacobian"):
+// the kinematic rows are the derivative's own, the accelerations are exactly the bridle legs'
+// loads (rebuilt here from the leg forces and the geometry, eq. 1 of the Huygens paper), and
+// what is left, f − f_stiff, does not feel the legs' stretch.
+TEST(MultiBody, StiffPartIsTheBridleAndTheKinematics) {
+  std::string text = kDeck;
+  text.replace(text.find("MODEL"), 5, "multibody");
+  text.replace(text.find("    attach:"), 0, "    deployed_at_start: true\n");
+  text.replace(text.find("events:"), text.find("integrator:") - text.find("events:"), "");
+  auto deck = io::LoadDeckFromText(text, "bridle_stiff.yaml");
+  const dynamics::System& sys = deck.model->system;
+  const dynamics::DiscreteState d = sys.InitialDiscreteState(0, 0);
+  std::vector<double> x = deck.model->initial_state;
+  const size_t pay = static_cast<size_t>(sys.FindBody("payload"));
+  const size_t can = static_cast<size_t>(sys.FindBody("chute"));
+  double* xp = x.data() + sys.offset(pay);
+  double* xc = x.data() + sys.offset(can);
+  // Stretch the legs: the canopy 2 mm further from the payload; both bodies turning.
+  Vec3 away(xc[0] - xp[0], xc[1] - xp[1], xc[2] - xp[2]);
+  away.normalize();
+  for (int k = 0; k < 3; ++k) xc[dynamics::slot::kPosition + k] += 2e-3 * away[k];
+  const double w_pay[3] = {1.0, 0.1, -0.05}, w_can[3] = {0.3, 0.2, -0.1};  // rad/s
+  for (int k = 0; k < 3; ++k) {
+    xp[dynamics::slot::kRate + k] = w_pay[k];
+    xc[dynamics::slot::kRate + k] = w_can[k];
+  }
+  const size_t n = sys.state_size();
+  std::vector<double> f(n), fs(n);
+  sys.Derivatives(0.0, x.data(), d, f.data());
+  ASSERT_TRUE(sys.StiffDerivatives(0.0, x.data(), d, fs.data()));
+
+  dynamics::ParachuteSample ps;
+  sys.SampleParachute(0, 0.0, x.data(), d, &ps);
+  ASSERT_EQ(ps.leg_count, 3u);
+  ASSERT_GT(ps.tension, 100.0);  // N: the legs carry load
+  // The legs' loads from their forces and the geometry.
+  dynamics::BodySample bp, bc;
+  sys.Sample(pay, 0.0, x.data(), d, &bp);
+  sys.Sample(can, 0.0, x.data(), d, &bc);
+  Vec3 on_vehicle = Vec3::Zero(), m_vehicle = Vec3::Zero();
+  const auto& legs = sys.parachutes()[0].legs;
+  for (size_t i = 0; i < 3; ++i) {
+    const Vec3 u = (ps.confluence_I - (bp.p_I + bp.R_IB * legs[i].vehicle_point_B)).normalized();
+    on_vehicle += ps.leg_force[i] * u;
+    m_vehicle += legs[i].vehicle_point_B.cross(Vec3(bp.R_IB.transpose() * (ps.leg_force[i] * u)));
+  }
+  const Vec3 r_conf(sys.parachutes()[0].line_length, 0.0, 0.0);
+  const Vec3 m_canopy = r_conf.cross(Vec3(bc.R_IB.transpose() * (-on_vehicle)));
+  const double m_pay = sys.BodyMass(pay, x.data(), d), m_can = sys.BodyMass(can, x.data(), d);
+  const Vec3 wdot_pay = d.mass[pay].inertia_inv * m_vehicle;
+  const Vec3 wdot_can = d.mass[can].inertia_inv * m_canopy;
+  const size_t op = sys.offset(pay), oc = sys.offset(can);
+  for (int k = 0; k < 3; ++k) {
+    const double tol = 1e-9 * on_vehicle.norm();
+    EXPECT_NEAR(fs[op + dynamics::slot::kVelocity + k] * m_pay, on_vehicle[k], tol);
+    EXPECT_NEAR(fs[oc + dynamics::slot::kVelocity + k] * m_can, -on_vehicle[k], tol);
+    EXPECT_NEAR(fs[op + dynamics::slot::kRate + k], wdot_pay[k], 1e-9 * wdot_pay.norm());
+    EXPECT_NEAR(fs[oc + dynamics::slot::kRate + k], wdot_can[k], 1e-9 * wdot_can.norm());
+  }
+  // Kinematic rows: the derivative's own, bit for bit.
+  for (const size_t o : {op, oc}) {
+    for (size_t k = 0; k < 3; ++k) EXPECT_EQ(fs[o + k], f[o + k]);
+    for (size_t k = 0; k < 4; ++k) {
+      EXPECT_EQ(fs[o + dynamics::slot::kQuaternion + k], f[o + dynamics::slot::kQuaternion + k]);
+    }
+  }
+  // Another 0.1 mm of stretch changes the canopy's acceleration by k·δ/m-sized amounts; the
+  // rest f − f_stiff (aerodynamics, gravity, gyroscopic terms) by ≪ 1e-6 of that.
+  std::vector<double> f2(n), fs2(n);
+  for (int k = 0; k < 3; ++k) xc[dynamics::slot::kPosition + k] += 1e-4 * away[k];
+  sys.Derivatives(0.0, x.data(), d, f2.data());
+  sys.StiffDerivatives(0.0, x.data(), d, fs2.data());
+  for (int k = 0; k < 3; ++k) {
+    const size_t j = oc + dynamics::slot::kVelocity + static_cast<size_t>(k);
+    const double df = f2[j] - f[j];
+    const double drest = (f2[j] - fs2[j]) - (f[j] - fs[j]);
+    EXPECT_GT(std::abs(df), 0.0);
+    EXPECT_LT(std::abs(drest), 1e-6 * Vec3(f2[oc + 3] - f[oc + 3], f2[oc + 4] - f[oc + 4],
+                                           f2[oc + 5] - f[oc + 5]).norm());
+  }
 }
 
 }  // namespace

@@ -31,6 +31,64 @@ void StartCanopyAttitude(const Vec3& x_axis_I, const Mat3& R_IB, const Vec3& w_I
   for (int k = 0; k < 3; ++k) xc[slot::kRate + k] = w_C[k];
 }
 
+struct BridleLoads {
+  Vec3 on_canopy_I = Vec3::Zero();          ///< at the confluence point [N]
+  Vec3 on_vehicle_I = Vec3::Zero();         ///< [N]
+  Vec3 moment_on_canopy_B = Vec3::Zero();   ///< about the canopy CG, canopy axes [N·m]
+  Vec3 moment_on_vehicle_B = Vec3::Zero();  ///< about the vehicle CG, vehicle axes [N·m]
+};
+
+// The multi-body bridle's loads (Huygens paper §III.A, eq. 1): tension-only legs from the
+// vehicle's points to the canopy's confluence point, at `line_length` along the canopy's x
+// axis, and the swivel's damping. Only the kinematics of the two samples are read (p_I, v_I,
+// R_IB, w_IB_B), so System::StiffDerivatives can call it on samples without an environment.
+// Fills the per-leg outputs of `o` when it is not null.
+BridleLoads EvaluateBridle(const decelerator::Parachute& c, bool rigid_vehicle,
+                           const BodySample& v, const BodySample& b, ParachuteSample* o) {
+  BridleLoads r;
+  const Vec3 r_conf_C(c.line_length, 0.0, 0.0);
+  const Vec3 confluence_I = b.p_I + b.R_IB * r_conf_C;
+  const Vec3 v_conf = b.v_I + b.R_IB * b.w_IB_B.cross(r_conf_C);
+  Vec3 on_conf = Vec3::Zero();
+  double e_sum = 0.0, tension = 0.0;
+  for (size_t i = 0; i < c.legs.size(); ++i) {
+    const Vec3& r_i = c.legs[i].vehicle_point_B;
+    const Vec3 p_i = v.p_I + (rigid_vehicle ? Vec3(v.R_IB * r_i) : Vec3::Zero());
+    const Vec3 v_i = v.v_I + (rigid_vehicle ? Vec3(v.R_IB * v.w_IB_B.cross(r_i)) : Vec3::Zero());
+    const Vec3 dl = confluence_I - p_i;
+    const double len = dl.norm();
+    const Vec3 u = len > 0.0 ? Vec3(dl / len) : Vec3::Zero();
+    const double e = len - c.legs[i].rest_length;
+    const double f = c.leg_law.Force(e, u.dot(v_conf - v_i), e);
+    if (o) {
+      o->leg_force[i] = f;
+      o->leg_slack[i] = !(f > 0.0);
+    }
+    tension += f;
+    e_sum += e;
+    on_conf -= f * u;
+    r.on_vehicle_I += f * u;
+    if (rigid_vehicle) r.moment_on_vehicle_B += r_i.cross(Vec3(v.R_IB.transpose() * (f * u)));
+  }
+  r.on_canopy_I = on_conf;
+  r.moment_on_canopy_B += r_conf_C.cross(Vec3(b.R_IB.transpose() * on_conf));
+  if (!c.swivel && c.swivel_damping > 0.0) {
+    // No swivel: the riser resists relative spin about the canopy axis.
+    const Vec3 axis = b.R_IB.col(0);
+    const double rel = (b.R_IB * b.w_IB_B - v.R_IB * v.w_IB_B).dot(axis);
+    const Vec3 torque_I = -c.swivel_damping * rel * axis;
+    r.moment_on_canopy_B += b.R_IB.transpose() * torque_I;
+    if (rigid_vehicle) r.moment_on_vehicle_B -= v.R_IB.transpose() * torque_I;
+  }
+  if (o) {
+    o->leg_count = c.legs.size();
+    o->confluence_I = confluence_I;
+    o->tension = tension;
+    o->elongation = c.legs.empty() ? 0.0 : e_sum / static_cast<double>(c.legs.size());
+  }
+  return r;
+}
+
 }  // namespace
 
 System::System(Environment env, std::vector<Body> bodies,
@@ -380,39 +438,11 @@ void System::SampleParachute(size_t p, double t, const double* x, const Discrete
     } else if (c.model == ParachuteModel::kMultiBody) {
       // POST2 multi-body (Huygens paper §III.A): tension-only legs from the vehicle's points
       // to the canopy's confluence point, eq. 1.
-      const Vec3 r_conf_C(c.line_length, 0.0, 0.0);
-      o.confluence_I = b.p_I + b.R_IB * r_conf_C;
-      const Vec3 v_conf = b.v_I + b.R_IB * b.w_IB_B.cross(r_conf_C);
-      o.leg_count = c.legs.size();
-      Vec3 on_conf = Vec3::Zero();
-      double e_sum = 0.0;
-      for (size_t i = 0; i < c.legs.size(); ++i) {
-        const Vec3& r_i = c.legs[i].vehicle_point_B;
-        const Vec3 p_i = v.p_I + (rigid_vehicle ? Vec3(v.R_IB * r_i) : Vec3::Zero());
-        const Vec3 v_i = v.v_I + (rigid_vehicle ? Vec3(v.R_IB * v.w_IB_B.cross(r_i)) : Vec3::Zero());
-        const Vec3 dl = o.confluence_I - p_i;
-        const double len = dl.norm();
-        const Vec3 u = len > 0.0 ? Vec3(dl / len) : Vec3::Zero();
-        const double e = len - c.legs[i].rest_length;
-        const double f = c.leg_law.Force(e, u.dot(v_conf - v_i), e);
-        o.leg_force[i] = f;
-        o.leg_slack[i] = !(f > 0.0);
-        o.tension += f;
-        e_sum += e;
-        on_conf -= f * u;
-        push_vehicle(f * u, r_i);
-      }
-      o.elongation = c.legs.empty() ? 0.0 : e_sum / static_cast<double>(c.legs.size());
-      on_chute = on_conf;
-      m_canopy += r_conf_C.cross(Vec3(b.R_IB.transpose() * on_conf));
-      if (!c.swivel && c.swivel_damping > 0.0) {
-        // No swivel: the riser resists relative spin about the canopy axis.
-        const Vec3 axis = b.R_IB.col(0);
-        const double rel = (b.R_IB * b.w_IB_B - v.R_IB * v.w_IB_B).dot(axis);
-        const Vec3 torque_I = -c.swivel_damping * rel * axis;
-        m_canopy += b.R_IB.transpose() * torque_I;
-        if (rigid_vehicle) m_vehicle -= v.R_IB.transpose() * torque_I;
-      }
+      const BridleLoads bl = EvaluateBridle(c, rigid_vehicle, v, b, &o);
+      on_vehicle += bl.on_vehicle_I;
+      m_vehicle += bl.moment_on_vehicle_B;
+      on_chute = bl.on_canopy_I;
+      m_canopy += bl.moment_on_canopy_B;
     } else {
       // Simple model: the canopy's drag acts on the vehicle at the confluence point.
       o.tension = o.drag;
@@ -542,6 +572,75 @@ void System::Derivatives(double t, const double* x, const DiscreteState& d, doub
       for (int k = 0; k < 3; ++k) f[slot::kRate + k] = wdot[k];
     }
   }
+}
+
+bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
+                              double* xdot) const {
+  (void)t;
+  if (planar_.enabled) return false;
+  std::fill(xdot, xdot + state_size_, 0.0);
+  const size_t nb = bodies_.size();
+  // Kinematics only: no environment, aerodynamics or gravity.
+  std::array<BodySample, kMaxBodies> s;
+  std::array<Vec3, kMaxBodies> force_I, moment_B;
+  for (size_t i = 0; i < nb; ++i) {
+    force_I[i].setZero();
+    moment_B[i].setZero();
+    if (!d.active[i]) continue;
+    const double* xb = x + offsets_[i];
+    s[i].p_I = Vec3(xb[slot::kPosition], xb[slot::kPosition + 1], xb[slot::kPosition + 2]);
+    s[i].v_I = Vec3(xb[slot::kVelocity], xb[slot::kVelocity + 1], xb[slot::kVelocity + 2]);
+    if (bodies_[i].kind == BodyKind::kRigid6Dof) {
+      s[i].R_IB = DcmFromQuatArray(xb + slot::kQuaternion);
+      s[i].w_IB_B = Vec3(xb[slot::kRate], xb[slot::kRate + 1], xb[slot::kRate + 2]);
+    }
+  }
+  for (size_t p = 0; p < parachutes_.size(); ++p) {
+    const decelerator::Parachute& c = parachutes_[p];
+    if (d.chutes[p].phase != decelerator::ParachutePhase::kInflating) continue;
+    if (!d.active[c.vehicle] || !d.active[c.body]) continue;
+    const bool rigid_vehicle = bodies_[c.vehicle].kind == BodyKind::kRigid6Dof;
+    const BodySample& v = s[c.vehicle];
+    const BodySample& b = s[c.body];
+    if (c.model == decelerator::ParachuteModel::kMultiBody) {
+      const BridleLoads bl = EvaluateBridle(c, rigid_vehicle, v, b, nullptr);
+      force_I[c.body] += bl.on_canopy_I;
+      moment_B[c.body] += bl.moment_on_canopy_B;
+      force_I[c.vehicle] += bl.on_vehicle_I;
+      moment_B[c.vehicle] += bl.moment_on_vehicle_B;
+    } else if (c.model == decelerator::ParachuteModel::kTwoBody) {
+      // The riser of SampleParachute's two-body branch, without the canopy's drag and lift.
+      Vec3 r_att = Vec3::Zero(), v_att = v.v_I;
+      if (rigid_vehicle) {
+        r_att = v.R_IB * c.attach_B;
+        v_att += v.R_IB * v.w_IB_B.cross(c.attach_B);
+      }
+      const Vec3 dvec = v.p_I + r_att - b.p_I;
+      const double sep = dvec.norm();
+      if (!(sep > 1e-9 * std::max(1.0, c.line_length))) continue;
+      const Vec3 u = dvec / sep;
+      const double f = c.connector.Force(sep - c.line_length, u.dot(v_att - b.v_I),
+                                         x[chute_offsets_[p] + 1]);
+      force_I[c.body] += f * u;
+      force_I[c.vehicle] -= f * u;
+      if (rigid_vehicle) moment_B[c.vehicle] += c.attach_B.cross(Vec3(v.R_IB.transpose() * (-f * u)));
+    }
+  }
+  for (size_t i = 0; i < nb; ++i) {
+    if (!d.active[i]) continue;
+    double* f = xdot + offsets_[i];
+    const Vec3 acc = force_I[i] / BodyMass(i, x, d);
+    for (int k = 0; k < 3; ++k) {
+      f[slot::kPosition + k] = s[i].v_I[k];
+      f[slot::kVelocity + k] = acc[k];
+    }
+    if (bodies_[i].kind == BodyKind::kRigid6Dof) {
+      QuatDerivative(x + offsets_[i] + slot::kQuaternion, s[i].w_IB_B, f + slot::kQuaternion);
+      const Vec3 wdot = d.mass[i].inertia_inv * moment_B[i];
+      for (int k = 0; k < 3; ++k) f[slot::kRate + k] = wdot[k];
+    }
+  }
+  return true;
 }
 
 void System::Normalize(double* x) const {

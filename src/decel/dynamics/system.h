@@ -146,6 +146,15 @@ class System {
   /// Pure derivative: xdot = f(t, x; d). Never allocates, never changes anything else.
   void Derivatives(double t, const double* x, const DiscreteState& d, double* xdot) const;
 
+  /// The stiff part of the derivative, for an implicit integrator's Newton matrix
+  /// (docs/integrators.md "Jacobian"): the kinematics (ṗ = v, q̇ = ½ q ⊗ ω) and the
+  /// accelerations from the connectors of inflating parachutes only (multi-body bridle legs,
+  /// two-body riser), divided by the body's mass (added masses left out) and inertia; no
+  /// environment, aerodynamics, gravity or gyroscopic terms. Cheap, and it carries what
+  /// turns with a spinning body. Returns false (xdot untouched) when there is none to give
+  /// (planar constraint).
+  bool StiffDerivatives(double t, const double* x, const DiscreteState& d, double* xdot) const;
+
   /// Evaluates body `i` at (t, x) in full (environment, aerodynamics, derived outputs).
   /// `with_euler = false` skips the Euler angles (`out->euler` is NaN), which no force needs:
   /// the derivative and the load tracking take that path.

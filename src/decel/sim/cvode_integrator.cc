@@ -116,16 +116,20 @@ class Cvode final : public Integrator {
       if (CVodeInit(mem_, &Cvode::CompactRhs, t_, y_) != CV_SUCCESS) return false;
       CVodeSStolerances(mem_, s_.rtol, s_.atol);
       CVodeSetLinearSolver(mem_, ls_, A_);
-      CVodeSetJacFn(mem_, &Cvode::Jacobian);
+      CVodeSetLinSysFn(mem_, &Cvode::LinearSystem);
       CVodeSetMaxNumSteps(mem_, s_.max_internal_steps);
       CVodeSetMaxOrd(mem_, s_.max_order);
       CVodeSetUserData(mem_, this);
+      CVodeSetNonlinConvCoef(mem_, s_.newton_coefficient);
     } else {
       // ReInit zeroes CVODE's counters: keep what was counted before it.
       counted_before_ += CountedNow();
       Gather(full_.data(), N_VGetArrayPointer(y_));
       if (CVodeReInit(mem_, t_, y_) != CV_SUCCESS) return false;
     }
+    // The split Jacobian (see LinearSystem) when the Rhs has a stiff part.
+    split_ = rhs_->EvalStiff(t_, scratch_.data(), fscratch_.data());
+    have_jacobian_ = false;
     pending_ = false;
     return true;
   }
@@ -164,15 +168,15 @@ class Cvode final : public Integrator {
     for (size_t r = 0; r < k_; ++r) ydot[r] = fscratch_[active_[r]];
   }
 
-  // The Newton matrix M = I − γJ (formed by CVODE in A_) is solved by Decel's own dense LU
-  // with partial pivoting; buffers are sized at construction.
+  // The Newton matrix M = I − γJ (formed by LinearSystem in lu_; CVODE's A_ is not used) is
+  // solved by Decel's own dense LU with partial pivoting; buffers are sized at construction.
   SUNLinearSolver MakeLinearSolver() {
     SUNLinearSolver ls = SUNLinSolNewEmpty(ctx_);
     if (!ls) return nullptr;
     ls->content = this;
     ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
-    ls->ops->setup = [](SUNLinearSolver S, SUNMatrix A) {
-      return static_cast<Cvode*>(S->content)->Factor(A);
+    ls->ops->setup = [](SUNLinearSolver S, SUNMatrix) {
+      return static_cast<Cvode*>(S->content)->Factor();
     };
     ls->ops->solve = [](SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
       static_cast<Cvode*>(S->content)
@@ -188,12 +192,8 @@ class Cvode final : public Integrator {
 
   // LU of M with partial pivoting. Returns 1 (recoverable: CVODE retries with a smaller step)
   // for a singular matrix.
-  int Factor(SUNMatrix A) {
+  int Factor() {
     const size_t k = k_;
-    for (size_t c = 0; c < k; ++c) {
-      const double* col = SUNDenseMatrix_Column(A, static_cast<sunindextype>(c));
-      std::copy(col, col + k, lu_.begin() + static_cast<std::ptrdiff_t>(c * k));
-    }
     for (size_t p = 0; p < k; ++p) {
       size_t piv = p;
       for (size_t r = p + 1; r < k; ++r) {
@@ -238,28 +238,93 @@ class Cvode final : public Integrator {
   // so the quotient saw legs go slack and the Newton iteration kept failing (Huygens
   // multi-body to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with this one). With
   // the cap δ ≤ 15 µm for positions, still 3e4 ulps of p; other states are unchanged.
-  static int Jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user,
-                      N_Vector tmp1, N_Vector tmp2, N_Vector) {
+  // CVODE's linear-system function: the Newton matrix M = I − γJ, written straight into the
+  // LU buffer (CVODE's own path copies and scales a saved dense Jacobian at every update,
+  // ≈ 24 % of the Huygens run). J is Decel's forward-difference quotient (Quotient), held
+  // between updates. When the Rhs has a stiff part (Rhs::EvalStiff: connectors and kinematics,
+  // cheap) J is split, J = J_rest + J_stiff: a full quotient when CVODE asks for a new
+  // Jacobian (jok false: its first step, every 51 steps, after a Newton failure with a stale
+  // matrix) also stores J_rest = J − J_stiff, and every other update re-differences only
+  // J_stiff. What a spinning body turns with it — the bridle legs' directions and lever arms,
+  // in body axes — is then never stale, and the rest (aerodynamics, gravity, gyroscopic terms)
+  // changes slowly. Under the Huygens stabiliser the canopy spins at ≈ 43 deg/s: with a held
+  // J, Newton failed every ≈ 0.4 s and left errors that failed the error test (docs/integrators.md).
+  static int LinearSystem(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix, sunbooleantype jok,
+                          sunbooleantype* jcur, sunrealtype gamma, void* user, N_Vector tmp1,
+                          N_Vector tmp2, N_Vector) {
     auto* self = static_cast<Cvode*>(user);
+    const size_t k = self->k_;
     double* yd = N_VGetArrayPointer(y);
-    const double* f0 = N_VGetArrayPointer(fy);
-    double* f1 = N_VGetArrayPointer(tmp1);
+    double* g1 = N_VGetArrayPointer(tmp1);
     CVodeGetErrWeights(self->mem_, tmp2);
     const double* w = N_VGetArrayPointer(tmp2);
+    double* jac = self->jacobian_.data();
+    long steps = 0;
+    CVodeGetNumSteps(self->mem_, &steps);
+    // A full quotient: the first, one at least every kFullJacobianSteps steps, and one when
+    // CVODE finds the matrix stale (jok false) right after an update at this same step.
+    // Otherwise a stale matrix first gets the cheap update.
+    const bool full = !self->have_jacobian_ || !self->split_ ? !jok || !self->have_jacobian_
+                      : (!jok && steps == self->update_step_) ||
+                            steps - self->full_step_ >= kFullJacobianSteps;
+    self->update_step_ = steps;
+    if (full) {
+      self->full_step_ = steps;
+      self->Quotient(t, yd, N_VGetArrayPointer(fy), w, g1, &Cvode::EvalCompact, jac);
+      self->have_jacobian_ = true;
+      *jcur = SUNTRUE;
+      if (self->split_) {
+        double* rest = self->rest_.data();
+        self->EvalStiffCompact(t, yd, self->stiff0_.data());
+        self->Quotient(t, yd, self->stiff0_.data(), w, g1, &Cvode::EvalStiffCompact, rest);
+        for (size_t i = 0; i < k * k; ++i) rest[i] = jac[i] - rest[i];
+      }
+    } else if (self->split_) {
+      self->EvalStiffCompact(t, yd, self->stiff0_.data());
+      self->Quotient(t, yd, self->stiff0_.data(), w, g1, &Cvode::EvalStiffCompact, jac);
+      const double* rest = self->rest_.data();
+      for (size_t i = 0; i < k * k; ++i) jac[i] += rest[i];
+      *jcur = SUNFALSE;  // J_rest is held: a Newton failure asks for a full Jacobian
+    } else {
+      *jcur = SUNFALSE;
+    }
+    double* m = self->lu_.data();
+    for (size_t i = 0; i < k * k; ++i) m[i] = -gamma * jac[i];
+    for (size_t i = 0; i < k; ++i) m[i * k + i] += 1.0;
+    return 0;
+  }
+
+  // Forward-difference Jacobian of g (EvalCompact or EvalStiffCompact) at (t, y), g(t, y) = g0,
+  // into the column-major k×k `out` (a SUNMatrix or a plain buffer). CVODE's increment with one
+  // change: the magnitude |y_j| in δ_j = √ε·max(|y_j|, 1/w_j) (w the error weight) is capped at
+  // 1e3 (SI units). Positions are measured from the planet's centre: on Titan |p| ≈ 2.6e6 m
+  // gives CVODE's δ ≈ 4 cm, more than the static stretch of a bridle leg under a Huygens
+  // canopy (≈ 0.5 mm), so the quotient saw legs go slack and the Newton iteration kept failing
+  // (Huygens multi-body to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with this one).
+  // With the cap δ ≤ 15 µm for positions, still 3e4 ulps of p; other states are unchanged.
+  using CompactFn = void (Cvode::*)(double, const double*, double*);
+  void Quotient(double t, double* yd, const double* g0, const double* w, double* g1,
+                CompactFn g, double* out) {
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
-    const size_t k = self->k_;
+    const size_t k = k_;
     for (size_t j = 0; j < k; ++j) {
-      double* col = SUNDenseMatrix_Column(J, static_cast<sunindextype>(j));
+      double* col = out + j * k;
       const double yj = yd[j];
       const double inc = srur * std::max(std::min(std::abs(yj), 1e3), 1.0 / w[j]);
       yd[j] = yj + inc;
       const double dy = yd[j] - yj;  // the increment actually represented
-      self->EvalCompact(t, yd, f1);
+      (this->*g)(t, yd, g1);
       yd[j] = yj;
-      for (size_t i = 0; i < k; ++i) col[i] = (f1[i] - f0[i]) / dy;
-      ++self->jacobian_evaluations_;
+      for (size_t i = 0; i < k; ++i) col[i] = (g1[i] - g0[i]) / dy;
+      if (g == &Cvode::EvalCompact) ++jacobian_evaluations_;
     }
-    return 0;
+  }
+
+  // The stiff part of f on the compact state (Rhs::EvalStiff).
+  void EvalStiffCompact(double t, const double* y, double* ydot) {
+    for (size_t r = 0; r < k_; ++r) scratch_[active_[r]] = y[r];
+    rhs_->EvalStiff(t, scratch_.data(), fscratch_.data());
+    for (size_t r = 0; r < k_; ++r) ydot[r] = fscratch_[active_[r]];
   }
 
   static int CompactRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -268,6 +333,14 @@ class Cvode final : public Integrator {
   }
 
   CvodeSettings s_;
+  bool split_ = false;          // the Rhs has a stiff part: J = J_rest + J_stiff
+  bool have_jacobian_ = false;  // jacobian_ (and rest_) hold J of the current CVODE run
+  long update_step_ = -1;       // CVODE's step count at the last matrix update
+  long full_step_ = 0;          // ... and at the last full quotient
+  static constexpr long kFullJacobianSteps = 50;  // CVODE's own default is 51
+  std::vector<double> jacobian_ = std::vector<double>(n_ * n_);  // J, column-major k×k
+  std::vector<double> rest_ = std::vector<double>(n_ * n_);  // J_rest, column-major k×k
+  std::vector<double> stiff0_ = std::vector<double>(n_);     // f_stiff at the Jacobian's point
   std::vector<size_t> active_;   // full-state index of each compact state
   size_t k_ = 0;                 // number of active states (CVODE's vector length)
   std::vector<double> full_ = std::vector<double>(n_);      // state at the last reset

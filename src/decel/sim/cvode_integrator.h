@@ -15,6 +15,12 @@ struct CvodeSettings {
   double atol = 1e-8;
   long max_internal_steps = 100000;
   int max_order = 5;
+  /// CVODE's Newton convergence coefficient (its default 0.1): the iteration stops when its
+  /// estimated error is below this fraction of the local error test's. On the Huygens
+  /// multi-body descent 0.1 leaves iteration errors that fail the error test in 5.5 % of the
+  /// steps (227 k steps); 0.03 takes 168 k steps at 2/3 of the time, 0.01 143 k steps but
+  /// more Newton failures (bench/README.md).
+  double newton_coefficient = 0.03;
 };
 
 /// True when this build has CVODE.

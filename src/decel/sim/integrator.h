@@ -25,6 +25,15 @@ class Rhs {
     (void)j;
     return false;
   }
+  /// A cheap part of f that carries its stiff, fast-turning terms (connectors, kinematics), for
+  /// the Newton matrix of an implicit integrator: J ≈ J_rest + ∂f_stiff/∂x, with J_rest held from
+  /// the last full Jacobian. Returns false if there is none (then nothing is written).
+  virtual bool EvalStiff(double t, const double* x, double* xdot) const {
+    (void)t;
+    (void)x;
+    (void)xdot;
+    return false;
+  }
 };
 
 struct StepOutcome {

@@ -33,6 +33,9 @@ class SystemRhs final : public Rhs {
     sys_.Derivatives(t, x, d_, xdot);
   }
   bool Inert(size_t j) const override { return sys_.StateInert(j, d_); }
+  bool EvalStiff(double t, const double* x, double* xdot) const override {
+    return sys_.StiffDerivatives(t, x, d_, xdot);
+  }
 
  private:
   const dynamics::System& sys_;
