@@ -194,8 +194,9 @@ TEST(MultiBody, StiffPartIsTheBridleAndTheKinematics) {
     const double df = f2[j] - f[j];
     const double drest = (f2[j] - fs2[j]) - (f[j] - fs[j]);
     EXPECT_GT(std::abs(df), 0.0);
-    EXPECT_LT(std::abs(drest), 1e-6 * Vec3(f2[oc + 3] - f[oc + 3], f2[oc + 4] - f[oc + 4],
-                                           f2[oc + 5] - f[oc + 5]).norm());
+    EXPECT_LT(
+        std::abs(drest),
+        1e-6 * Vec3(f2[oc + 3] - f[oc + 3], f2[oc + 4] - f[oc + 4], f2[oc + 5] - f[oc + 5]).norm());
   }
 }
 

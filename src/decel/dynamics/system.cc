@@ -208,7 +208,19 @@ bool System::StateInert(size_t j, const DiscreteState& d) const {
     }
     return true;
   }
-  return false;  // a parachute's own states
+  // A parachute's own states (deployed length, largest elongation, travel): each is inert
+  // while Derivatives gives it no rate, and then stays at its value.
+  for (size_t p = 0; p < parachutes_.size(); ++p) {
+    if (j < chute_offsets_[p] || j >= chute_offsets_[p] + kParachuteStates) continue;
+    const size_t k = j - chute_offsets_[p];
+    switch (d.chutes[p].phase) {
+      case decelerator::ParachutePhase::kDeploying: return k != 0;
+      case decelerator::ParachutePhase::kInflating:
+        return k == 0 || (k == 1 && parachutes_[p].model != decelerator::ParachuteModel::kTwoBody);
+      default: return true;  // stowed or released
+    }
+  }
+  return false;
 }
 
 env::Geodetic System::Geodetic(size_t i, double t, const double* x) const {

@@ -130,8 +130,12 @@ class System {
   size_t state_size() const { return state_size_; }
   size_t body_count() const { return bodies_.size(); }
   size_t offset(size_t body) const { return offsets_[body]; }
-  /// True if state component j belongs to a body that is inactive and is not the body of a
-  /// parachute being deployed or inflated: Derivatives neither moves it nor reads it.
+  /// True if state component j does not move under d: a component of a body that is inactive
+  /// and is not the body of a parachute being deployed or inflated (Derivatives neither moves
+  /// it nor reads it), or a parachute state Derivatives gives no rate in its phase (deployed
+  /// length after deployment, largest elongation but for an inflating two-body riser, travel
+  /// but while inflating; all three while stowed or released). Such a state keeps its value, so
+  /// an implicit integrator may hold it out of its Newton system.
   bool StateInert(size_t j, const DiscreteState& d) const;
   const Body& body(size_t i) const { return bodies_[i]; }
   const std::vector<Body>& bodies() const { return bodies_; }

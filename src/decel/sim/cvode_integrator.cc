@@ -179,8 +179,7 @@ class Cvode final : public Integrator {
       return static_cast<Cvode*>(S->content)->Factor();
     };
     ls->ops->solve = [](SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-      static_cast<Cvode*>(S->content)
-          ->SolveFactored(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+      static_cast<Cvode*>(S->content)->SolveFactored(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
       return 0;
     };
     ls->ops->free = [](SUNLinearSolver S) {
@@ -248,7 +247,8 @@ class Cvode final : public Integrator {
   // J_stiff. What a spinning body turns with it — the bridle legs' directions and lever arms,
   // in body axes — is then never stale, and the rest (aerodynamics, gravity, gyroscopic terms)
   // changes slowly. Under the Huygens stabiliser the canopy spins at ≈ 43 deg/s: with a held
-  // J, Newton failed every ≈ 0.4 s and left errors that failed the error test (docs/integrators.md).
+  // J, Newton failed every ≈ 0.4 s and left errors that failed the error test
+  // (docs/integrators.md).
   static int LinearSystem(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix, sunbooleantype jok,
                           sunbooleantype* jcur, sunrealtype gamma, void* user, N_Vector tmp1,
                           N_Vector tmp2, N_Vector) {
@@ -261,12 +261,13 @@ class Cvode final : public Integrator {
     double* jac = self->jacobian_.data();
     long steps = 0;
     CVodeGetNumSteps(self->mem_, &steps);
-    // A full quotient: the first, one at least every kFullJacobianSteps steps, and one when
-    // CVODE finds the matrix stale (jok false) right after an update at this same step.
-    // Otherwise a stale matrix first gets the cheap update.
-    const bool full = !self->have_jacobian_ || !self->split_ ? !jok || !self->have_jacobian_
-                      : (!jok && steps == self->update_step_) ||
-                            steps - self->full_step_ >= kFullJacobianSteps;
+    // A full quotient: the first; without a split, whenever CVODE asks (jok false); with one,
+    // at least every kFullJacobianSteps steps and when CVODE finds the matrix stale right
+    // after an update at this same step. Otherwise a stale matrix gets the cheap update first.
+    const bool full =
+        !self->have_jacobian_ || (self->split_ ? (!jok && steps == self->update_step_) ||
+                                                     steps - self->full_step_ >= kFullJacobianSteps
+                                               : !jok);
     self->update_step_ = steps;
     if (full) {
       self->full_step_ = steps;
@@ -295,7 +296,7 @@ class Cvode final : public Integrator {
   }
 
   // Forward-difference Jacobian of g (EvalCompact or EvalStiffCompact) at (t, y), g(t, y) = g0,
-  // into the column-major k×k `out` (a SUNMatrix or a plain buffer). CVODE's increment with one
+  // into the column-major k×k `out`. CVODE's increment with one
   // change: the magnitude |y_j| in δ_j = √ε·max(|y_j|, 1/w_j) (w the error weight) is capped at
   // 1e3 (SI units). Positions are measured from the planet's centre: on Titan |p| ≈ 2.6e6 m
   // gives CVODE's δ ≈ 4 cm, more than the static stretch of a bridle leg under a Huygens
@@ -303,8 +304,8 @@ class Cvode final : public Integrator {
   // (Huygens multi-body to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with this one).
   // With the cap δ ≤ 15 µm for positions, still 3e4 ulps of p; other states are unchanged.
   using CompactFn = void (Cvode::*)(double, const double*, double*);
-  void Quotient(double t, double* yd, const double* g0, const double* w, double* g1,
-                CompactFn g, double* out) {
+  void Quotient(double t, double* yd, const double* g0, const double* w, double* g1, CompactFn g,
+                double* out) {
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
     const size_t k = k_;
     for (size_t j = 0; j < k; ++j) {
@@ -337,12 +338,14 @@ class Cvode final : public Integrator {
   bool have_jacobian_ = false;  // jacobian_ (and rest_) hold J of the current CVODE run
   long update_step_ = -1;       // CVODE's step count at the last matrix update
   long full_step_ = 0;          // ... and at the last full quotient
-  static constexpr long kFullJacobianSteps = 50;  // CVODE's own default is 51
+  // J_rest (aerodynamics, gravity, gyroscopic terms) changes slowly: a full quotient at least
+  // this often in steps (Huygens multi-body: 50 → 200 steps, 505 k → 430 k calls, same steps).
+  static constexpr long kFullJacobianSteps = 200;
   std::vector<double> jacobian_ = std::vector<double>(n_ * n_);  // J, column-major k×k
-  std::vector<double> rest_ = std::vector<double>(n_ * n_);  // J_rest, column-major k×k
-  std::vector<double> stiff0_ = std::vector<double>(n_);     // f_stiff at the Jacobian's point
-  std::vector<size_t> active_;   // full-state index of each compact state
-  size_t k_ = 0;                 // number of active states (CVODE's vector length)
+  std::vector<double> rest_ = std::vector<double>(n_ * n_);      // J_rest, column-major k×k
+  std::vector<double> stiff0_ = std::vector<double>(n_);         // f_stiff at the Jacobian's point
+  std::vector<size_t> active_;  // full-state index of each compact state
+  size_t k_ = 0;                // number of active states (CVODE's vector length)
   std::vector<double> full_ = std::vector<double>(n_);      // state at the last reset
   std::vector<double> scratch_ = std::vector<double>(n_);   // full state for the Rhs
   std::vector<double> fscratch_ = std::vector<double>(n_);  // full derivative

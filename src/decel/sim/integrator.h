@@ -19,8 +19,9 @@ class Rhs {
   virtual ~Rhs() = default;
   virtual void Eval(double t, const double* x, double* xdot) const = 0;
   /// True if state component j is inert under the current discrete state: its derivative is
-  /// zero and no derivative depends on it (a body not simulated now), so its Jacobian row and
-  /// column are zero. An implicit integrator may skip it; false is always safe.
+  /// zero whatever the state (a body not simulated now, a parachute state with no rate in its
+  /// phase), so it keeps its value and its Newton correction is zero. An implicit integrator
+  /// may hold it out of its system; false is always safe.
   virtual bool Inert(size_t j) const {
     (void)j;
     return false;
