@@ -200,5 +200,48 @@ TEST(MultiBody, StiffPartIsTheBridleAndTheKinematics) {
   }
 }
 
+// The same for the two-body model's riser (DCLDYN eqs. 1–6): the stiff part's accelerations are
+// the riser tension along the line, on the point-mass canopy and at the vehicle's attachment.
+TEST(TwoBody, StiffPartIsTheRiserAndTheKinematics) {
+  std::string text = kDeck;
+  text.replace(text.find("MODEL"), 5, "two_body");
+  text.replace(text.find("    attach:"), 0, "    deployed_at_start: true\n");
+  text.replace(text.find("events:"), text.find("integrator:") - text.find("events:"), "");
+  auto deck = io::LoadDeckFromText(text, "riser_stiff.yaml");
+  const dynamics::System& sys = deck.model->system;
+  const dynamics::DiscreteState d = sys.InitialDiscreteState(0, 0);
+  std::vector<double> x = deck.model->initial_state;
+  const size_t pay = static_cast<size_t>(sys.FindBody("payload"));
+  const size_t can = static_cast<size_t>(sys.FindBody("chute"));
+  double* xp = x.data() + sys.offset(pay);
+  double* xc = x.data() + sys.offset(can);
+  Vec3 away(xc[0] - xp[0], xc[1] - xp[1], xc[2] - xp[2]);
+  away.normalize();
+  for (int k = 0; k < 3; ++k) xc[k] += 2e-3 * away[k];
+  for (int k = 0; k < 3; ++k) xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);  // rad/s
+  const size_t n = sys.state_size();
+  std::vector<double> f(n), fs(n);
+  sys.Derivatives(0.0, x.data(), d, f.data());
+  ASSERT_TRUE(sys.StiffDerivatives(0.0, x.data(), d, fs.data()));
+  dynamics::ParachuteSample ps;
+  sys.SampleParachute(0, 0.0, x.data(), d, &ps);
+  ASSERT_GT(ps.tension, 100.0);  // N
+  dynamics::BodySample bp;
+  sys.Sample(pay, 0.0, x.data(), d, &bp);
+  const Vec3 on_canopy = ps.tension * ps.tension_dir_I;
+  const Vec3 attach_B = sys.parachutes()[0].attach_B;
+  const Vec3 wdot_pay =
+      d.mass[pay].inertia_inv * attach_B.cross(Vec3(bp.R_IB.transpose() * (-on_canopy)));
+  const double m_pay = sys.BodyMass(pay, x.data(), d), m_can = sys.BodyMass(can, x.data(), d);
+  const size_t op = sys.offset(pay), oc = sys.offset(can);
+  for (int k = 0; k < 3; ++k) {
+    const double tol = 1e-9 * ps.tension;
+    EXPECT_NEAR(fs[oc + dynamics::slot::kVelocity + k] * m_can, on_canopy[k], tol);
+    EXPECT_NEAR(fs[op + dynamics::slot::kVelocity + k] * m_pay, -on_canopy[k], tol);
+    EXPECT_NEAR(fs[op + dynamics::slot::kRate + k], wdot_pay[k], 1e-9 * wdot_pay.norm());
+    EXPECT_EQ(fs[oc + k], f[oc + k]);  // ṗ = v
+  }
+}
+
 }  // namespace
 }  // namespace decel
