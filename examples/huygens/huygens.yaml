@@ -70,7 +70,8 @@ events:
     actions: [{release: main}, {deploy: stabiliser}]
 # CVODE BDF (implicit): the stiff bridle legs (leg axial mode of the 1.5 kg stabiliser canopy
 # ~ -1050 1/s) cap an explicit step at ~3 ms; BDF steps over them. Touchdown within 4e-8 and
-# impact speed within 2e-8 of RK4 at a fixed 1 ms, in 1/36 of DOPRI5's time (bench/README.md).
+# impact speed within 4e-8 of RK4 at a fixed 1 ms, in 1/65 of DOPRI5's time, the loads within
+# 0.04 % of DOPRI5 at rtol 1e-9 (bench/README.md "session 3").
 integrator: {method: bdf, rtol: 1e-6, atol: 1e-6, max_step: 5 s}
 output: {interval: 1 s}
 end_time: 10000 s                      # touchdown ends the run (flight: T0 + 8869.8 s)
