@@ -128,6 +128,14 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
                      {"rejected_steps", r.rejected},
                      {"derivative_evaluations", r.evaluations},
                      {"history_rows", r.rows}};
+  if (m.integrator.method == sim::Method::kBdf) {
+    j["integrator"]["newton_iterations"] = r.solver.newton_iterations;
+    j["integrator"]["newton_convergence_failures"] = r.solver.newton_failures;
+    j["integrator"]["error_test_failures"] = r.solver.error_test_failures;
+    j["integrator"]["newton_matrix_updates"] = r.solver.matrix_updates;
+    j["integrator"]["full_jacobians"] = r.solver.full_jacobians;
+    j["integrator"]["stiff_part_jacobians"] = r.solver.stiff_jacobians;
+  }
   nlohmann::json integ = {{"method", method},
                           {"event_tolerance_s", m.integrator.event_tolerance}};
   if (m.integrator.method == sim::Method::kRk4) {

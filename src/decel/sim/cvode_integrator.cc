@@ -101,6 +101,7 @@ class Cvode final : public Integrator {
     const size_t k = active_.size();
     if (mem_ && k != k_) {
       counted_before_ += CountedNow();
+      AddCvodeStats(&stats_before_);
       Destroy();
     }
     if (!mem_) {
@@ -124,6 +125,7 @@ class Cvode final : public Integrator {
     } else {
       // ReInit zeroes CVODE's counters: keep what was counted before it.
       counted_before_ += CountedNow();
+      AddCvodeStats(&stats_before_);
       Gather(full_.data(), N_VGetArrayPointer(y_));
       if (CVodeReInit(mem_, t_, y_) != CV_SUCCESS) return false;
     }
@@ -141,6 +143,28 @@ class Cvode final : public Integrator {
     if (dky_) N_VDestroy(dky_);
     if (y_) N_VDestroy(y_);
     mem_ = nullptr, ls_ = nullptr, A_ = nullptr, dky_ = nullptr, y_ = nullptr;
+  }
+
+  SolverStats stats() const override {
+    SolverStats s = stats_before_;
+    AddCvodeStats(&s);
+    s.full_jacobians = full_jacobians_;
+    s.stiff_jacobians = stiff_jacobians_;
+    return s;
+  }
+
+  // Adds CVODE's counters of the current run (since its last (re)initialisation) to *s.
+  void AddCvodeStats(SolverStats* s) const {
+    if (!mem_) return;
+    long v = 0;
+    CVodeGetNumNonlinSolvIters(mem_, &v);
+    s->newton_iterations += v;
+    CVodeGetNumNonlinSolvConvFails(mem_, &v);
+    s->newton_failures += v;
+    CVodeGetNumErrTestFails(mem_, &v);
+    s->error_test_failures += v;
+    CVodeGetNumLinSolvSetups(mem_, &v);
+    s->matrix_updates += v;
   }
 
   long CountedNow() const {
@@ -270,6 +294,7 @@ class Cvode final : public Integrator {
                                                : !jok);
     self->update_step_ = steps;
     if (full) {
+      ++self->full_jacobians_;
       self->full_step_ = steps;
       self->Quotient(t, yd, N_VGetArrayPointer(fy), w, g1, &Cvode::EvalCompact, jac);
       self->have_jacobian_ = true;
@@ -281,6 +306,7 @@ class Cvode final : public Integrator {
         for (size_t i = 0; i < k * k; ++i) rest[i] = jac[i] - rest[i];
       }
     } else if (self->split_) {
+      ++self->stiff_jacobians_;
       self->EvalStiffCompact(t, yd, self->stiff0_.data());
       self->Quotient(t, yd, self->stiff0_.data(), w, g1, &Cvode::EvalStiffCompact, jac);
       const double* rest = self->rest_.data();
@@ -362,6 +388,8 @@ class Cvode final : public Integrator {
   bool pending_ = true;
   long counted_before_ = 0;        // CVODE's derivative calls before the last (re)start
   long jacobian_evaluations_ = 0;  // derivative calls of the Jacobian (all runs)
+  long full_jacobians_ = 0, stiff_jacobians_ = 0;  // quotients of each kind (all runs)
+  SolverStats stats_before_;       // CVODE's counters before the last (re)start
   double t_ = 0.0;
 };
 

@@ -37,6 +37,16 @@ class Rhs {
   }
 };
 
+/// An implicit integrator's own counters over a whole run (zero for the explicit ones).
+struct SolverStats {
+  long newton_iterations = 0;
+  long newton_failures = 0;       ///< Newton convergence failures (step retried)
+  long error_test_failures = 0;   ///< local error test failures (step retried smaller)
+  long matrix_updates = 0;        ///< Newton-matrix set-ups (each factors the matrix)
+  long full_jacobians = 0;        ///< difference quotients of the whole f
+  long stiff_jacobians = 0;       ///< quotients of the stiff part only (Rhs::EvalStiff)
+};
+
 struct StepOutcome {
   bool accepted = true;
   double error = 0.0;    ///< scaled error norm (DOPRI5), 0 for RK4
@@ -72,6 +82,8 @@ class Integrator {
   virtual int order() const = 0;
   /// Right-hand-side evaluations so far.
   long evaluations() const { return evaluations_; }
+  /// The solver's own counters so far (implicit integrators).
+  virtual SolverStats stats() const { return {}; }
 
  protected:
   size_t n_;

@@ -113,6 +113,7 @@ class Runner {
     r.steps = steps_;
     r.rejected = rejected_;
     r.evaluations = integ_->evaluations() + extra_evals_;
+    r.solver = integ_->stats();
     r.range = recorder_.range_counts();
     r.rows = recorder_.rows();
     Metrics(r);

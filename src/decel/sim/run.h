@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "decel/sim/integrator.h"
 #include "decel/sim/model.h"
 #include "decel/sim/recorder.h"
 
@@ -30,6 +31,7 @@ struct RunResult {
   long steps = 0;     ///< accepted steps
   long rejected = 0;  ///< rejected DOPRI5 steps
   long evaluations = 0;
+  SolverStats solver;  ///< the implicit integrator's counters (zero for RK4 and DOPRI5)
   double wall_seconds = 0.0;
   std::vector<Recorder::RangeCounts> range;  ///< per body: rows evaluated out of range
   long rows = 0;
