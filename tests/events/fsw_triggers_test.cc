@@ -84,11 +84,14 @@ output: {interval: 0.5 s}
 end_time: 30 s
 events:
   - {name: half_g, when: {sensed_acceleration_above: 0.5 gee}}
+  - {name: half_g_biased, when: {sensed_acceleration_above: 0.5 gee, bias: 0.1 gee}}
 )yaml";
   auto o = RunDeckText(deck);
   const double vt = std::sqrt(2.0 * 10.0 * kG / 1.0);
   // Analytic: v(t) = V_t tanh(g t / V_t) → t = (V_t/g) atanh(1/√2).
   EXPECT_NEAR(EventTime(o.r, "half_g"), vt / kG * std::atanh(1.0 / std::sqrt(2.0)), 1e-7);
+  // An accelerometer reading 0.1 g high fires where the true D/m = 0.4 g: V = V_t·√0.4.
+  EXPECT_NEAR(EventTime(o.r, "half_g_biased"), vt / kG * std::atanh(std::sqrt(0.4)), 1e-7);
 }
 
 // A torque-free rigid body pitching at a constant 10 deg/s while it moves north at 100 m/s
@@ -163,7 +166,8 @@ TEST(FswTriggers, BadCompositesAreReportedWithTheirLocation) {
       DeckErrors(FreeFall("  - {name: a, when: {any: [{altitude_below: 9 m, time: 1 s}]}}\n"));
   EXPECT_NE(e2.find("expected exactly one trigger in a condition"), std::string::npos) << e2;
   EXPECT_NE(e2.find("bad.yaml:"), std::string::npos) << e2;
-  // bias belongs to the pressure trigger only: elsewhere it is an unknown key.
+  // bias belongs to the sensed signals (pressure, sensed acceleration) only: elsewhere it is
+  // an unknown key.
   const std::string e3 =
       DeckErrors(FreeFall("  - {name: a, when: {altitude_below: 9 m, bias: 3 Pa}}\n"));
   EXPECT_NE(e3.find("unknown key 'bias'"), std::string::npos) << e3;

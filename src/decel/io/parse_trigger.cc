@@ -87,9 +87,12 @@ int ParseTriggerKeys(const MapReader& w, const TriggerContext& ctx,
     if (!w.Has(ts.key)) continue;
     ++found;
     const double v = w.Quantity(ts.key, ts.dim);
-    // A sensor bias: only for the pressure transducer (Dragonfly §III.H).
-    const bool pressure = ts.signal == Signal::kPressure;
-    const double bias = pressure ? w.Quantity("bias", dim::kPressure, 0.0) : 0.0;
+    // A sensor bias, for the sensed signals only: the pressure transducer (Dragonfly §III.H)
+    // and the accelerometer (a constant IMU bias on the magnitude it reads).
+    double bias = 0.0;
+    if (ts.signal == Signal::kPressure || ts.signal == Signal::kSensedAcceleration) {
+      bias = w.Quantity("bias", ts.dim, 0.0);
+    }
     const bool needs_rigid = ts.signal == Signal::kTotalAoa || ts.signal == Signal::kSpinRate;
     if (needs_rigid && sys.body_count() > ctx.body &&
         sys.body(ctx.body).kind != dynamics::BodyKind::kRigid6Dof) {
