@@ -20,7 +20,7 @@ void CheckIncreasing(const std::vector<double>& x, const char* what) {
 }
 
 // Index i with axis[i] <= x < axis[i+1] (clamped to a valid segment), and the fraction.
-inline size_t Locate(const std::vector<double>& axis, double x, double* frac, bool* out) {
+inline size_t LocateOnAxis(const std::vector<double>& axis, double x, double* frac, bool* out) {
   const size_t n = axis.size();
   if (n == 1) {
     *frac = 0.0;
@@ -53,9 +53,13 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y) : x_(std::move(x)
   CheckIncreasing(x_, "table");
 }
 
+size_t Table1D::Locate(double x, double* frac, bool* out_of_range) const {
+  return LocateOnAxis(x_, x, frac, out_of_range);
+}
+
 size_t Table1D::Segment(double x) const {
   double f;
-  return Locate(x_, x, &f, nullptr);
+  return LocateOnAxis(x_, x, &f, nullptr);
 }
 
 double Table1D::Evaluate(double x, bool* out_of_range) const {
@@ -64,7 +68,7 @@ double Table1D::Evaluate(double x, bool* out_of_range) const {
     return y_[0];
   }
   double f;
-  size_t i = Locate(x_, x, &f, out_of_range);
+  size_t i = LocateOnAxis(x_, x, &f, out_of_range);
   return y_[i] + f * (y_[i + 1] - y_[i]);
 }
 
@@ -102,7 +106,7 @@ double GridTable::Evaluate(const double* x, bool* out_of_range) const {
   std::array<double, kMaxDims> frac{};
   std::array<size_t, kMaxDims> step{};
   for (size_t d = 0; d < nd; ++d) {
-    idx[d] = Locate(axes_[d], x[d], &frac[d], out_of_range);
+    idx[d] = LocateOnAxis(axes_[d], x[d], &frac[d], out_of_range);
     step[d] = axes_[d].size() > 1 ? stride_[d] : 0;
   }
   size_t base = 0;

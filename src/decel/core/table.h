@@ -22,6 +22,13 @@ class Table1D {
   double Evaluate(double x, bool* out_of_range = nullptr) const;
   /// dy/dx of the segment holding x (0 outside the range).
   double Slope(double x) const;
+  /// The segment i and fraction f of x, as Evaluate finds them (clamped, *out_of_range set
+  /// outside the range), for tables that share this one's breakpoints: At(i, f) is then
+  /// their Evaluate(x), bit for bit, with one search for all of them.
+  size_t Locate(double x, double* frac, bool* out_of_range = nullptr) const;
+  double At(size_t i, double frac) const {
+    return y_.size() == 1 ? y_[0] : y_[i] + frac * (y_[i + 1] - y_[i]);
+  }
 
   bool empty() const { return x_.empty(); }
   const std::vector<double>& x() const { return x_; }

@@ -231,6 +231,11 @@ env::Geodetic System::Geodetic(size_t i, double t, const double* x) const {
 
 void System::Sample(size_t i, double t, const double* x, const DiscreteState& d, BodySample* s,
                     bool with_euler) const {
+  SampleWith(i, t, env_.planet.FixedToInertial(t), x, d, s, with_euler);
+}
+
+void System::SampleWith(size_t i, double t, const Mat3& R_IF, const double* x,
+                        const DiscreteState& d, BodySample* s, bool with_euler) const {
   const Body& b = bodies_[i];
   const double* xb = x + offsets_[i];
   const env::Planet& planet = env_.planet;
@@ -239,10 +244,18 @@ void System::Sample(size_t i, double t, const double* x, const DiscreteState& d,
   s->v_I = Vec3(xb[slot::kVelocity], xb[slot::kVelocity + 1], xb[slot::kVelocity + 2]);
 
   // Planet-fixed position and the local frame.
-  const Mat3 R_IF = planet.FixedToInertial(t);
   const Vec3 omega_I = planet.AngularVelocity();
   s->p_F = R_IF.transpose() * s->p_I;
-  s->geodetic = planet.FixedToGeodetic(s->p_F);
+  if (with_euler || planet.shape != env::PlanetShape::kSphere ||
+      (s->p_F.x() == 0.0 && s->p_F.y() == 0.0)) {
+    s->geodetic = planet.FixedToGeodetic(s->p_F);
+  } else {
+    // Nothing but the outputs reads the latitude and longitude on a sphere (the NED frame
+    // comes from p_F): the height alone, without two atan2 calls.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    s->geodetic.latitude = s->geodetic.longitude = nan;
+    s->geodetic.altitude = planet.SphereAltitude(s->p_F);
+  }
   const Mat3 R_FN = planet.NedToFixedAt(s->p_F, s->geodetic);
   const Mat3 R_IN = R_IF * R_FN;
 
@@ -498,12 +511,13 @@ void System::Derivatives(double t, const double* x, const DiscreteState& d, doub
   std::array<BodySample, kMaxBodies> s;
   std::array<Vec3, kMaxBodies> force_I, moment_B;
   std::array<double, kMaxBodies> m_inertial{}, m_gravity{};
+  const Mat3 R_IF = env_.planet.FixedToInertial(t);  // once for all bodies
   for (size_t i = 0; i < nb; ++i) {
     const Body& b = bodies_[i];
     force_I[i].setZero();
     moment_B[i].setZero();
     if (!d.active[i]) continue;
-    Sample(i, t, x, d, &s[i], false);
+    SampleWith(i, t, R_IF, x, d, &s[i], false);
     m_inertial[i] = m_gravity[i] = s[i].mass;
     if (b.kind == BodyKind::kRigid6Dof) {
       force_I[i] = s[i].R_IB * s[i].aero_out.force_B;

@@ -160,8 +160,9 @@ class System {
   bool StiffDerivatives(double t, const double* x, const DiscreteState& d, double* xdot) const;
 
   /// Evaluates body `i` at (t, x) in full (environment, aerodynamics, derived outputs).
-  /// `with_euler = false` skips the Euler angles (`out->euler` is NaN), which no force needs:
-  /// the derivative and the load tracking take that path.
+  /// `with_euler = false` skips the Euler angles (`out->euler` is NaN) and, on a spherical
+  /// planet, the latitude and longitude (NaN; the height is computed), which no force,
+  /// trigger or load needs: the derivative, the triggers and the load tracking take that path.
   void Sample(size_t i, double t, const double* x, const DiscreteState& d, BodySample* out,
               bool with_euler = true) const;
 
@@ -218,6 +219,10 @@ class System {
 
  private:
   Vec3 DeploymentDirection(const decelerator::Parachute& c, const BodySample& vehicle) const;
+  /// Sample with the planet's rotation R_IF(t) given (the derivative takes it once for all
+  /// bodies).
+  void SampleWith(size_t i, double t, const Mat3& R_IF, const double* x, const DiscreteState& d,
+                  BodySample* out, bool with_euler) const;
 
   Environment env_;
   std::vector<Body> bodies_;

@@ -99,15 +99,19 @@ Geodetic Planet::FixedToGeodetic(const Vec3& p_F) const {
     return out;
   }
   const double X = p_F.x(), Y = p_F.y(), Z = p_F.z();
-  const double R = std::hypot(X, Y);
-  out.longitude = R != 0.0 ? std::atan2(Y, X) : 0.0;
   const double f = shape == PlanetShape::kSphere ? 0.0 : flattening;
   if (f == 0.0) {
-    // Sphere: geodetic = geocentric; the centre maps to the north pole at h = −a.
+    // Sphere: geodetic = geocentric; the centre maps to the north pole at h = −a. Plain square
+    // roots (no overflow or underflow at planetary scales; hypot costs ≈ 4× as much), the
+    // same expressions as SphereAltitude and NedToFixedAt.
+    const double R = std::sqrt(X * X + Y * Y);
+    out.longitude = R != 0.0 ? std::atan2(Y, X) : 0.0;
     out.latitude = R == 0.0 && Z == 0.0 ? std::numbers::pi / 2 : std::atan2(Z, R);
-    out.altitude = std::hypot(R, Z) - a;
+    out.altitude = SphereAltitude(p_F);
     return out;
   }
+  const double R = std::hypot(X, Y);
+  out.longitude = R != 0.0 ? std::atan2(Y, X) : 0.0;
   // Exact special cases: on the rotation axis, and in the equatorial plane outside the evolute.
   const double b = a * (1.0 - f);
   if (R == 0.0) {
@@ -142,8 +146,9 @@ Mat3 Planet::NedToFixed(double latitude, double longitude) const {
 
 Mat3 Planet::NedToFixedAt(const Vec3& p_F, const Geodetic& g) const {
   if (shape == PlanetShape::kSphere) {
-    const double R = std::hypot(p_F.x(), p_F.y());
-    const double r = std::hypot(R, p_F.z());
+    const double X = p_F.x(), Y = p_F.y(), Z = p_F.z();
+    const double R = std::sqrt(X * X + Y * Y);
+    const double r = std::sqrt(X * X + Y * Y + Z * Z);
     if (R > 0.0) {
       // sin φ = Z/r, cos φ = R/r, sin λ = Y/R, cos λ = X/R (same frame as NedToFixed).
       const double sphi = p_F.z() / r, cphi = R / r;

@@ -3,6 +3,8 @@
 // t = 0, rotates about +z at rotation_rate), N local north-east-down.
 #pragma once
 
+#include <cmath>
+
 #include <memory>
 #include <string>
 
@@ -39,6 +41,12 @@ struct Planet {
   Vec3 GeodeticToFixed(const Geodetic& g) const;
   /// Geodetic coordinates of a planet-fixed position (exact to < 1e-9 m on the ellipsoid).
   Geodetic FixedToGeodetic(const Vec3& p_F) const;
+  /// On a sphere, the height |p_F| − radius: FixedToGeodetic(p_F).altitude without the
+  /// latitude and longitude (two atan2 calls), bit for bit.
+  double SphereAltitude(const Vec3& p_F) const {
+    return std::sqrt(p_F.x() * p_F.x() + p_F.y() * p_F.y() + p_F.z() * p_F.z()) -
+           equatorial_radius;
+  }
   /// R_FN: maps local NED components at (lat, lon) to planet-fixed components.
   Mat3 NedToFixed(double latitude, double longitude) const;
   /// The same R_FN at the planet-fixed point p_F whose geodetic coordinates are `g`

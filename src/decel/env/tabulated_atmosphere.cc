@@ -86,8 +86,12 @@ AtmosphereSample TabulatedAtmosphere::Evaluate(double altitude, bool* out_of_ran
   AtmosphereSample s;
   bool out = false;
   double t = 0.0, p = 0.0, rho = 0.0;
-  if (!temperature_.empty()) t = temperature_.Evaluate(altitude, &out);
-  if (!log_density_.empty()) rho = std::exp(log_density_.Evaluate(altitude, &out));
+  // Every column shares the altitude breakpoints: one search for all of them.
+  const Table1D& axis = !temperature_.empty() ? temperature_ : log_pressure_;
+  double f = 0.0;
+  const size_t i = axis.Locate(altitude, &f, &out);
+  if (!temperature_.empty()) t = temperature_.At(i, f);
+  if (!log_density_.empty()) rho = std::exp(log_density_.At(i, f));
   if (van_der_waals_) {
     // Dragonfly eqs. 1-2: p and a from T and the (dispersed) density.
     s.temperature = t;
@@ -97,7 +101,7 @@ AtmosphereSample TabulatedAtmosphere::Evaluate(double altitude, bool* out_of_ran
     if (out && out_of_range) *out_of_range = true;
     return s;
   }
-  if (!log_pressure_.empty()) p = std::exp(log_pressure_.Evaluate(altitude, &out));
+  if (!log_pressure_.empty()) p = std::exp(log_pressure_.At(i, f));
   // Ideal gas law p = rho (R/M) T for the one quantity not tabulated.
   if (temperature_.empty()) {
     t = p / (rho * gas_constant_);
@@ -111,7 +115,7 @@ AtmosphereSample TabulatedAtmosphere::Evaluate(double altitude, bool* out_of_ran
   s.density = rho;
   // a = sqrt(gamma (R/M) T) unless tabulated.
   s.speed_of_sound = speed_of_sound_.empty() ? std::sqrt(gamma_ * gas_constant_ * t)
-                                             : speed_of_sound_.Evaluate(altitude, &out);
+                                             : speed_of_sound_.At(i, f);
   if (out && out_of_range) *out_of_range = true;
   return s;
 }
