@@ -13,6 +13,7 @@
 
 #include "decel/io/campaign.h"
 #include "decel/io/deck.h"
+#include "decel/sim/cvode_integrator.h"
 #include "decel/sim/memory_history.h"
 #include "decel/sim/run.h"
 #include "support/run_deck.h"
@@ -90,6 +91,30 @@ TEST(Dragonfly, SequenceInOrderAndLanderReleaseLogic) {
   // Mass: 2309 kg less the drogue and main packs (merged back while attached) and the
   // 700 kg heat shield: the vehicle carries the open main at release.
   EXPECT_NEAR(h.at(rr, "vehicle.mass_kg"), 2309.0 - 40.0 - 700.0, 1e-6);
+}
+
+// The same scenario with both parachutes as multi-body canopies on triple bridles
+// (cbe_primary_multibody.yaml, CVODE BDF): the two parachute models agree on the descent — the
+// sequence, the pressure-triggered main deployment and the release time within 0.5 % (the
+// Huygens check of the two models asks 1 %) — and the mass is conserved: the open main flies
+// as its own body, so vehicle + main equals the simple model's vehicle, which carries it.
+TEST(Dragonfly, MultiBodyParachutesAgreeWithTheSimpleModel) {
+  if (!sim::HaveCvode()) GTEST_SKIP() << "built without SUNDIALS: the deck uses method: bdf";
+  const Nominal& s = CbePrimary();
+  auto deck = io::LoadDeck(kDir + "cbe_primary_multibody.yaml");
+  sim::MemoryHistory h;
+  const sim::RunResult r = sim::Run(*deck.model, &h);
+  ASSERT_EQ(r.status, sim::RunStatus::kTerminated) << r.reason;
+  ASSERT_NE(r.reason.find("lander_release"), std::string::npos) << r.reason;
+  for (const char* e : {"drogue_deploy", "main_deploy", "heatshield_jettison", "lander_release"}) {
+    EXPECT_NEAR(EventTime(r, e) / EventTime(s.r, e), 1.0, 5e-3) << e;
+  }
+  const size_t rr = h.rows() - 1, rs = s.h.rows() - 1;
+  EXPECT_NEAR(h.at(rr, "vehicle.mass_kg") + h.at(rr, "main.mass_kg"),
+              s.h.at(rs, "vehicle.mass_kg"), 1e-6);
+  // Release in the same 1000–800 m window.
+  EXPECT_LE(h.at(rr, "vehicle.altitude_m"), 1000.0 + 1e-3);
+  EXPECT_GE(h.at(rr, "vehicle.altitude_m"), 800.0 - 1e-3);
 }
 
 TEST(Dragonfly, PeakEntryLoadMatchesAllenEggers) {
