@@ -31,6 +31,28 @@ void StartCanopyAttitude(const Vec3& x_axis_I, const Mat3& R_IB, const Vec3& w_I
   for (int k = 0; k < 3; ++k) xc[slot::kRate + k] = w_C[k];
 }
 
+// The pack leaves the vehicle's mass for the parachute body's (deployment).
+void TransferPack(const decelerator::Parachute& c, DiscreteState& d) {
+  d.mass[c.vehicle].mass -= c.pack_mass;
+  d.mass[c.body].mass = c.pack_mass;
+}
+
+// Stage k starts at time t from drag area `cds_now` (capped at the stage's), with its fill time:
+// the stage's timer, or t_f = n·D0/V for the vehicle's airspeed V now (0 without one), and the
+// canopy travel `distance` [m] at its start.
+void BeginStage(const decelerator::Parachute& c, int k, double t, double cds_now, double airspeed,
+                double distance, decelerator::ParachuteMode& mode) {
+  const decelerator::Stage& st = c.stages[static_cast<size_t>(k)];
+  mode.stage = k;
+  mode.stage_start = t;
+  mode.stage_cds_start = std::min(cds_now, st.drag_area);
+  mode.stage_fill_time =
+      st.inflation.fill_time > 0.0
+          ? st.inflation.fill_time
+          : (airspeed > 0.0 ? st.inflation.fill_constant * c.diameter / airspeed : 0.0);
+  mode.stage_distance_start = distance;
+}
+
 struct BridleLoads {
   Vec3 on_canopy_I = Vec3::Zero();          ///< at the confluence point [N]
   Vec3 on_vehicle_I = Vec3::Zero();         ///< [N]
@@ -134,14 +156,14 @@ DiscreteState System::InitialDiscreteState(size_t event_count, size_t spin_contr
   // A stowed parachute's body is inactive; its pack mass is part of the vehicle's.
   for (const auto& p : parachutes_) d.active[p.body] = 0;
   // A parachute deployed at the start is at line stretch at t = 0 (the discrete part of
-  // DeployParachute + LineStretch + StartStage(0), without the ejection and the snatch; its
-  // continuous state is written by PlaceDeployedParachutes).
+  // DeployParachute + LineStretch + StartStage(0) — the same TransferPack and BeginStage —
+  // without the ejection and the snatch; its continuous state is written by
+  // PlaceDeployedParachutes).
   for (size_t p = 0; p < parachutes_.size(); ++p) {
     const decelerator::Parachute& c = parachutes_[p];
     if (!c.deployed_at_start || c.stages.empty()) continue;
     decelerator::ParachuteMode& mode = d.chutes[p];
-    d.mass[c.vehicle].mass -= c.pack_mass;
-    d.mass[c.body].mass = c.pack_mass;
+    TransferPack(c, d);
     d.active[c.body] = c.model == decelerator::ParachuteModel::kSimple ? 0 : 1;
     mode.phase = decelerator::ParachutePhase::kInflating;
     mode.deploy_time = mode.line_stretch_time = 0.0;
@@ -149,12 +171,8 @@ DiscreteState System::InitialDiscreteState(size_t event_count, size_t spin_contr
     mode.line_stretch_speed = std::numeric_limits<double>::quiet_NaN();
     mode.line_stretch_altitude = std::numeric_limits<double>::quiet_NaN();
     mode.snatch_energy = 0.0;
-    const decelerator::Stage& st = c.stages.front();
-    mode.stage = 0;
-    mode.stage_start = 0.0;
-    mode.stage_cds_start = std::min(c.deployment.pack_drag_area, st.drag_area);
-    mode.stage_fill_time = st.inflation.fill_time;  // a timer (the deck requires it for growth)
-    mode.stage_distance_start = 0.0;
+    // Stage 0 from the pack's drag area, on its timer (the deck requires one for growth).
+    BeginStage(c, 0, 0.0, c.deployment.pack_drag_area, 0.0, 0.0, mode);
   }
   return d;
 }
@@ -702,8 +720,7 @@ void System::DeployParachute(size_t p, double t, double* x, DiscreteState& d) co
     v_att += v.R_IB * v.w_IB_B.cross(c.attach_B);
   }
   // The pack leaves the vehicle; ejection conserves momentum (the vehicle recoils).
-  d.mass[c.vehicle].mass -= c.pack_mass;
-  d.mass[c.body].mass = c.pack_mass;
+  TransferPack(c, d);
   d.active[c.body] = 1;
   double* xv = x + offsets_[c.vehicle];
   double* xc = x + offsets_[c.body];
@@ -786,17 +803,8 @@ void System::StartStage(size_t p, int k, double t, const double* x, DiscreteStat
                                              mode.stage_fill_time, c.diameter, b.aero_in.speed)
                   .drag_area;
   }
-  const decelerator::Stage& st = c.stages[static_cast<size_t>(k)];
-  mode.stage = k;
-  mode.stage_start = t;
-  mode.stage_cds_start = std::min(cds_now, st.drag_area);
   // Fill time t_f = n·D0/V with V the vehicle's airspeed when the stage starts.
-  mode.stage_fill_time =
-      st.inflation.fill_time > 0.0
-          ? st.inflation.fill_time
-          : (v.aero_in.speed > 0.0 ? st.inflation.fill_constant * c.diameter / v.aero_in.speed
-                                   : 0.0);
-  mode.stage_distance_start = x[chute_offsets_[p] + 2];
+  BeginStage(c, k, t, cds_now, v.aero_in.speed, x[chute_offsets_[p] + 2], mode);
 }
 
 void System::ReleaseParachute(size_t p, double t, const double* x, DiscreteState& d) const {
