@@ -116,28 +116,50 @@ TEST(MultiBody, DcldynAddedMassOnTheCanopy) {
   EXPECT_NEAR(h.at(h.RowAt(120.0), "payload.v_down_m_s") / analytic, 1.0, 1e-3);
 }
 
+// The bridle deck (MODEL = multibody or two_body) at line stretch from t = 0, no events, with
+// the canopy moved 2 mm further from the payload so that its lines carry load.
+struct StretchedPair {
+  io::CompiledDeck deck;
+  dynamics::DiscreteState d;
+  std::vector<double> x;
+  size_t pay = 0, can = 0;
+  Vec3 away = Vec3::Zero();  // unit vector from the payload to the canopy
+};
+
+StretchedPair MakeStretched(const std::string& model) {
+  std::string text = kDeck;
+  text.replace(text.find("MODEL"), 5, model);
+  text.replace(text.find("    attach:"), 0, "    deployed_at_start: true\n");
+  text.replace(text.find("events:"), text.find("integrator:") - text.find("events:"), "");
+  StretchedPair o;
+  o.deck = io::LoadDeckFromText(text, "stretched_" + model + ".yaml");
+  const dynamics::System& sys = o.deck.model->system;
+  o.d = sys.InitialDiscreteState(0, 0);
+  o.x = o.deck.model->initial_state;
+  o.pay = static_cast<size_t>(sys.FindBody("payload"));
+  o.can = static_cast<size_t>(sys.FindBody("chute"));
+  const double* xp = o.x.data() + sys.offset(o.pay);
+  double* xc = o.x.data() + sys.offset(o.can);
+  o.away = Vec3(xc[0] - xp[0], xc[1] - xp[1], xc[2] - xp[2]).normalized();
+  for (int k = 0; k < 3; ++k) xc[dynamics::slot::kPosition + k] += 2e-3 * o.away[k];
+  return o;
+}
+
 // The stiff part of the derivative (System::StiffDerivatives), which the BDF integrator's
 // Newton matrix re-differences between full Jacobians (docs/integrators.md "Jacobian"):
 // the kinematic rows are the derivative's own, the accelerations are exactly the bridle legs'
 // loads (rebuilt here from the leg forces and the geometry, eq. 1 of the Huygens paper), and
 // what is left, f − f_stiff, does not feel the legs' stretch.
 TEST(MultiBody, StiffPartIsTheBridleAndTheKinematics) {
-  std::string text = kDeck;
-  text.replace(text.find("MODEL"), 5, "multibody");
-  text.replace(text.find("    attach:"), 0, "    deployed_at_start: true\n");
-  text.replace(text.find("events:"), text.find("integrator:") - text.find("events:"), "");
-  auto deck = io::LoadDeckFromText(text, "bridle_stiff.yaml");
-  const dynamics::System& sys = deck.model->system;
-  const dynamics::DiscreteState d = sys.InitialDiscreteState(0, 0);
-  std::vector<double> x = deck.model->initial_state;
-  const size_t pay = static_cast<size_t>(sys.FindBody("payload"));
-  const size_t can = static_cast<size_t>(sys.FindBody("chute"));
+  StretchedPair sp = MakeStretched("multibody");
+  const dynamics::System& sys = sp.deck.model->system;
+  const dynamics::DiscreteState& d = sp.d;
+  std::vector<double>& x = sp.x;
+  const size_t pay = sp.pay, can = sp.can;
+  const Vec3 away = sp.away;
   double* xp = x.data() + sys.offset(pay);
   double* xc = x.data() + sys.offset(can);
-  // Stretch the legs: the canopy 2 mm further from the payload; both bodies turning.
-  Vec3 away(xc[0] - xp[0], xc[1] - xp[1], xc[2] - xp[2]);
-  away.normalize();
-  for (int k = 0; k < 3; ++k) xc[dynamics::slot::kPosition + k] += 2e-3 * away[k];
+  // Both bodies turning.
   const double w_pay[3] = {1.0, 0.1, -0.05}, w_can[3] = {0.3, 0.2, -0.1};  // rad/s
   for (int k = 0; k < 3; ++k) {
     xp[dynamics::slot::kRate + k] = w_pay[k];
@@ -203,21 +225,12 @@ TEST(MultiBody, StiffPartIsTheBridleAndTheKinematics) {
 // The same for the two-body model's riser (DCLDYN eqs. 1–6): the stiff part's accelerations are
 // the riser tension along the line, on the point-mass canopy and at the vehicle's attachment.
 TEST(TwoBody, StiffPartIsTheRiserAndTheKinematics) {
-  std::string text = kDeck;
-  text.replace(text.find("MODEL"), 5, "two_body");
-  text.replace(text.find("    attach:"), 0, "    deployed_at_start: true\n");
-  text.replace(text.find("events:"), text.find("integrator:") - text.find("events:"), "");
-  auto deck = io::LoadDeckFromText(text, "riser_stiff.yaml");
-  const dynamics::System& sys = deck.model->system;
-  const dynamics::DiscreteState d = sys.InitialDiscreteState(0, 0);
-  std::vector<double> x = deck.model->initial_state;
-  const size_t pay = static_cast<size_t>(sys.FindBody("payload"));
-  const size_t can = static_cast<size_t>(sys.FindBody("chute"));
+  StretchedPair sp = MakeStretched("two_body");
+  const dynamics::System& sys = sp.deck.model->system;
+  const dynamics::DiscreteState& d = sp.d;
+  std::vector<double>& x = sp.x;
+  const size_t pay = sp.pay, can = sp.can;
   double* xp = x.data() + sys.offset(pay);
-  double* xc = x.data() + sys.offset(can);
-  Vec3 away(xc[0] - xp[0], xc[1] - xp[1], xc[2] - xp[2]);
-  away.normalize();
-  for (int k = 0; k < 3; ++k) xc[k] += 2e-3 * away[k];
   for (int k = 0; k < 3; ++k) xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);  // rad/s
   const size_t n = sys.state_size();
   std::vector<double> f(n), fs(n);
