@@ -14,6 +14,7 @@
 
 #include "bench_decks.h"
 #include "decel/io/deck.h"
+#include "decel/sim/cvode_integrator.h"
 #include "decel/sim/memory_history.h"
 #include "decel/sim/run.h"
 
@@ -168,6 +169,18 @@ int main() {
       "capsule, tabulated aero, DOPRI5",
       [](double t) { return decel::bench::TableAeroDeck(std::to_string(t) + " s"); }, 1.0, 10.0,
       false);
+
+  if (decel::sim::HaveCvode()) {
+    // CVODE BDF with the split Jacobian, after every event of the Huygens sequence (the
+    // stabiliser is open from T0 + 903.4 s): nothing may be allocated per step.
+    CheckRun(
+        "Huygens multi-body, CVODE BDF (after 903 s)",
+        [](double t) {
+          return "include: " + std::string(DECEL_SOURCE_DIR) +
+                 "/examples/huygens/huygens.yaml\n" + EndTime(t);
+        },
+        1000.0, 3000.0, false);
+  }
 
   std::printf("\nsim::Run, MemoryHistory sink (informative)\n");
   CheckRun("NESC case 6, RK4 0.01 s", case6_rk4, 1.0, 30.0, true);
