@@ -254,21 +254,14 @@ class Cvode final : public Integrator {
     std::copy(work_.begin(), work_.begin() + static_cast<std::ptrdiff_t>(k), x);
   }
 
-  // Dense Jacobian by forward differences, CVODE's increment with one change: the magnitude
-  // |y_j| in δ_j = √ε·max(|y_j|, 1/w_j) (w the error weight) is capped at 1e3 (SI units).
-  // Positions are measured from the planet's centre: on Titan |p| ≈ 2.6e6 m gives CVODE's
-  // δ ≈ 4 cm, more than the static stretch of a bridle leg under a Huygens canopy (≈ 0.5 mm),
-  // so the quotient saw legs go slack and the Newton iteration kept failing (Huygens
-  // multi-body to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with this one). With
-  // the cap δ ≤ 15 µm for positions, still 3e4 ulps of p; other states are unchanged.
   // CVODE's linear-system function: the Newton matrix M = I − γJ, written straight into the
   // LU buffer (CVODE's own path copies and scales a saved dense Jacobian at every update,
   // ≈ 24 % of the Huygens run). J is Decel's forward-difference quotient (Quotient), held
   // between updates. When the Rhs has a stiff part (Rhs::EvalStiff: connectors and kinematics,
-  // cheap) J is split, J = J_rest + J_stiff: a full quotient when CVODE asks for a new
-  // Jacobian (jok false: its first step, every 51 steps, after a Newton failure with a stale
-  // matrix) also stores J_rest = J − J_stiff, and every other update re-differences only
-  // J_stiff. What a spinning body turns with it — the bridle legs' directions and lever arms,
+  // cheap) J is split, J = J_rest + J_stiff: a full quotient (the first, at least every
+  // kFullJacobianSteps steps, and when the Newton iteration fails again right after a cheap
+  // update) also stores J_rest = J − J_stiff, and every other update re-differences only
+  // J_stiff. Without a split, J is re-differenced whenever CVODE asks (jok false). What a spinning body turns with it — the bridle legs' directions and lever arms,
   // in body axes — is then never stale, and the rest (aerodynamics, gravity, gyroscopic terms)
   // changes slowly. Under the Huygens stabiliser the canopy spins at ≈ 43 deg/s: with a held
   // J, Newton failed every ≈ 0.4 s and left errors that failed the error test
