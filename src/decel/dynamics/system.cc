@@ -53,6 +53,21 @@ void BeginStage(const decelerator::Parachute& c, int k, double t, double cds_now
   mode.stage_distance_start = distance;
 }
 
+// A parachute's attachment point on its vehicle (the two-body riser's end, the multi-body
+// nominal confluence point, where the pack leaves) and that point's inertial velocity.
+struct Attachment {
+  Vec3 p_I = Vec3::Zero();  ///< [m]
+  Vec3 v_I = Vec3::Zero();  ///< [m/s]
+};
+Attachment AttachmentOf(const decelerator::Parachute& c, bool rigid_vehicle, const BodySample& v) {
+  Vec3 r_att = Vec3::Zero(), v_att = v.v_I;
+  if (rigid_vehicle) {
+    r_att = v.R_IB * c.attach_B;
+    v_att += v.R_IB * v.w_IB_B.cross(c.attach_B);
+  }
+  return {v.p_I + r_att, v_att};
+}
+
 struct BridleLoads {
   Vec3 on_canopy_I = Vec3::Zero();          ///< at the confluence point [N]
   Vec3 on_vehicle_I = Vec3::Zero();         ///< [N]
@@ -358,12 +373,9 @@ void System::SampleParachute(size_t p, double t, const double* x, const Discrete
   const BodySample& b = canopy ? *canopy : bs;
   o.parachute_mass = b.mass;
   // The vehicle's attachment (two-body riser) or nominal confluence point, and its velocity.
-  Vec3 r_att = Vec3::Zero(), v_att = v.v_I;
-  if (rigid_vehicle) {
-    r_att = v.R_IB * c.attach_B;
-    v_att += v.R_IB * v.w_IB_B.cross(c.attach_B);
-  }
-  o.attach_I = v.p_I + r_att;
+  const Attachment att = AttachmentOf(c, rigid_vehicle, v);
+  const Vec3& v_att = att.v_I;
+  o.attach_I = att.p_I;
   const bool simple_open =
       c.model == ParachuteModel::kSimple && mode.phase == ParachutePhase::kInflating;
   const Vec3 dvec = o.attach_I - b.p_I;
@@ -654,12 +666,9 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
       moment_B[c.vehicle] += bl.moment_on_vehicle_B;
     } else if (c.model == decelerator::ParachuteModel::kTwoBody) {
       // The riser of SampleParachute's two-body branch, without the canopy's drag and lift.
-      Vec3 r_att = Vec3::Zero(), v_att = v.v_I;
-      if (rigid_vehicle) {
-        r_att = v.R_IB * c.attach_B;
-        v_att += v.R_IB * v.w_IB_B.cross(c.attach_B);
-      }
-      const Vec3 dvec = v.p_I + r_att - b.p_I;
+      const Attachment att = AttachmentOf(c, rigid_vehicle, v);
+      const Vec3& v_att = att.v_I;
+      const Vec3 dvec = att.p_I - b.p_I;
       const double sep = dvec.norm();
       if (!(sep > 1e-9 * std::max(1.0, c.line_length))) continue;
       const Vec3 u = dvec / sep;
@@ -713,20 +722,15 @@ void System::DeployParachute(size_t p, double t, double* x, DiscreteState& d) co
   if (mode.phase != decelerator::ParachutePhase::kStowed) return;
   BodySample v;
   Sample(c.vehicle, t, x, d, &v);
-  Vec3 r_att = Vec3::Zero(), v_att = v.v_I;
+  const Attachment att = AttachmentOf(c, bodies_[c.vehicle].kind == BodyKind::kRigid6Dof, v);
   const Vec3 dir_I = DeploymentDirection(c, v);
-  if (bodies_[c.vehicle].kind == BodyKind::kRigid6Dof) {
-    r_att = v.R_IB * c.attach_B;
-    v_att += v.R_IB * v.w_IB_B.cross(c.attach_B);
-  }
   // The pack leaves the vehicle; ejection conserves momentum (the vehicle recoils).
   TransferPack(c, d);
   d.active[c.body] = 1;
   double* xv = x + offsets_[c.vehicle];
   double* xc = x + offsets_[c.body];
-  const Vec3 p_att = v.p_I + r_att;
-  for (int k = 0; k < 3; ++k) xc[slot::kPosition + k] = p_att[k];
-  SetVelocity(xc, v_att + c.deployment.ejection_speed * dir_I);
+  for (int k = 0; k < 3; ++k) xc[slot::kPosition + k] = att.p_I[k];
+  SetVelocity(xc, att.v_I + c.deployment.ejection_speed * dir_I);
   SetVelocity(xv, Velocity(xv) - (c.pack_mass / d.mass[c.vehicle].mass) *
                                      c.deployment.ejection_speed * dir_I);
   double* xs = x + chute_offsets_[p];
