@@ -53,13 +53,23 @@ void BeginStage(const decelerator::Parachute& c, int k, double t, double cds_now
   mode.stage_distance_start = distance;
 }
 
+// The kinematics of a body, all that the connector loads read: position and velocity [m, m/s],
+// attitude and inertial body rate [rad/s] (identity and zero for a point mass).
+struct Motion {
+  Vec3 p_I = Vec3::Zero();
+  Vec3 v_I = Vec3::Zero();
+  Mat3 R_IB = Mat3::Identity();
+  Vec3 w_IB_B = Vec3::Zero();
+};
+Motion MotionOf(const BodySample& s) { return {s.p_I, s.v_I, s.R_IB, s.w_IB_B}; }
+
 // A parachute's attachment point on its vehicle (the two-body riser's end, the multi-body
 // nominal confluence point, where the pack leaves) and that point's inertial velocity.
 struct Attachment {
   Vec3 p_I = Vec3::Zero();  ///< [m]
   Vec3 v_I = Vec3::Zero();  ///< [m/s]
 };
-Attachment AttachmentOf(const decelerator::Parachute& c, bool rigid_vehicle, const BodySample& v) {
+Attachment AttachmentOf(const decelerator::Parachute& c, bool rigid_vehicle, const Motion& v) {
   Vec3 r_att = Vec3::Zero(), v_att = v.v_I;
   if (rigid_vehicle) {
     r_att = v.R_IB * c.attach_B;
@@ -77,11 +87,10 @@ struct BridleLoads {
 
 // The multi-body bridle's loads (Huygens paper §III.A, eq. 1): tension-only legs from the
 // vehicle's points to the canopy's confluence point, at `line_length` along the canopy's x
-// axis, and the swivel's damping. Only the kinematics of the two samples are read (p_I, v_I,
-// R_IB, w_IB_B), so System::StiffDerivatives can call it on samples without an environment.
-// Fills the per-leg outputs of `o` when it is not null.
-BridleLoads EvaluateBridle(const decelerator::Parachute& c, bool rigid_vehicle,
-                           const BodySample& v, const BodySample& b, ParachuteSample* o) {
+// axis, and the swivel's damping, from the two bodies' kinematics alone (System::
+// StiffDerivatives has no environment). Fills the per-leg outputs of `o` when it is not null.
+BridleLoads EvaluateBridle(const decelerator::Parachute& c, bool rigid_vehicle, const Motion& v,
+                           const Motion& b, ParachuteSample* o) {
   BridleLoads r;
   const Vec3 r_conf_C(c.line_length, 0.0, 0.0);
   const Vec3 confluence_I = b.p_I + b.R_IB * r_conf_C;
@@ -373,7 +382,7 @@ void System::SampleParachute(size_t p, double t, const double* x, const Discrete
   const BodySample& b = canopy ? *canopy : bs;
   o.parachute_mass = b.mass;
   // The vehicle's attachment (two-body riser) or nominal confluence point, and its velocity.
-  const Attachment att = AttachmentOf(c, rigid_vehicle, v);
+  const Attachment att = AttachmentOf(c, rigid_vehicle, MotionOf(v));
   const Vec3& v_att = att.v_I;
   o.attach_I = att.p_I;
   const bool simple_open =
@@ -493,7 +502,7 @@ void System::SampleParachute(size_t p, double t, const double* x, const Discrete
     } else if (c.model == ParachuteModel::kMultiBody) {
       // POST2 multi-body (Huygens paper §III.A): tension-only legs from the vehicle's points
       // to the canopy's confluence point, eq. 1.
-      const BridleLoads bl = EvaluateBridle(c, rigid_vehicle, v, b, &o);
+      const BridleLoads bl = EvaluateBridle(c, rigid_vehicle, MotionOf(v), MotionOf(b), &o);
       on_vehicle += bl.on_vehicle_I;
       m_vehicle += bl.moment_on_vehicle_B;
       on_chute = bl.on_canopy_I;
@@ -637,7 +646,7 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
   std::fill(xdot, xdot + state_size_, 0.0);
   const size_t nb = bodies_.size();
   // Kinematics only: no environment, aerodynamics or gravity.
-  std::array<BodySample, kMaxBodies> s;
+  std::array<Motion, kMaxBodies> s;
   std::array<Vec3, kMaxBodies> force_I, moment_B;
   for (size_t i = 0; i < nb; ++i) {
     force_I[i].setZero();
@@ -656,8 +665,8 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
     if (d.chutes[p].phase != decelerator::ParachutePhase::kInflating) continue;
     if (!d.active[c.vehicle] || !d.active[c.body]) continue;
     const bool rigid_vehicle = bodies_[c.vehicle].kind == BodyKind::kRigid6Dof;
-    const BodySample& v = s[c.vehicle];
-    const BodySample& b = s[c.body];
+    const Motion& v = s[c.vehicle];
+    const Motion& b = s[c.body];
     if (c.model == decelerator::ParachuteModel::kMultiBody) {
       const BridleLoads bl = EvaluateBridle(c, rigid_vehicle, v, b, nullptr);
       force_I[c.body] += bl.on_canopy_I;
@@ -672,11 +681,13 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
       const double sep = dvec.norm();
       if (!(sep > 1e-9 * std::max(1.0, c.line_length))) continue;
       const Vec3 u = dvec / sep;
-      const double f = c.connector.Force(sep - c.line_length, u.dot(v_att - b.v_I),
-                                         x[chute_offsets_[p] + 1]);
+      const double f =
+          c.connector.Force(sep - c.line_length, u.dot(v_att - b.v_I), x[chute_offsets_[p] + 1]);
       force_I[c.body] += f * u;
       force_I[c.vehicle] -= f * u;
-      if (rigid_vehicle) moment_B[c.vehicle] += c.attach_B.cross(Vec3(v.R_IB.transpose() * (-f * u)));
+      if (rigid_vehicle) {
+        moment_B[c.vehicle] += c.attach_B.cross(Vec3(v.R_IB.transpose() * (-f * u)));
+      }
     }
   }
   for (size_t i = 0; i < nb; ++i) {
@@ -722,7 +733,8 @@ void System::DeployParachute(size_t p, double t, double* x, DiscreteState& d) co
   if (mode.phase != decelerator::ParachutePhase::kStowed) return;
   BodySample v;
   Sample(c.vehicle, t, x, d, &v);
-  const Attachment att = AttachmentOf(c, bodies_[c.vehicle].kind == BodyKind::kRigid6Dof, v);
+  const Attachment att =
+      AttachmentOf(c, bodies_[c.vehicle].kind == BodyKind::kRigid6Dof, MotionOf(v));
   const Vec3 dir_I = DeploymentDirection(c, v);
   // The pack leaves the vehicle; ejection conserves momentum (the vehicle recoils).
   TransferPack(c, d);
