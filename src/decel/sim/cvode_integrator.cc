@@ -21,12 +21,12 @@ namespace decel::sim {
 namespace {
 
 // CVODE integrates only the states that are not inert (Rhs::Inert: bodies not simulated now,
-// such as released canopies, whose derivative is zero and which no derivative reads): their
+// such as released canopies, and parachute states without a rate in their phase): their
 // values are held in full_ and the compact CVODE vector is re-made, at the right size, when
-// the run loop resets the integrator after an event. Under the Huygens stabiliser that is 41
-// of 67 states, and CVODE's dense-matrix copies, its weighted norms and the LU all shrink with
-// it. Nothing is allocated in a step; CVODE's memory is re-created only when the number of
-// active states changes at an event.
+// the run loop resets the integrator after an event. Under the Huygens stabiliser that is 33
+// of 67 states (parachute states without a rate are inert too), and CVODE's weighted norms,
+// the quotients and the LU all shrink with it. Nothing is allocated in a step; CVODE's memory is
+// re-created only when the number of active states changes at an event.
 class Cvode final : public Integrator {
  public:
   Cvode(size_t n, const CvodeSettings& s) : Integrator(n), s_(s) {
@@ -185,10 +185,15 @@ class Cvode final : public Integrator {
     for (size_t r = 0; r < k_; ++r) full[active_[r]] = compact[r];
   }
 
-  // f on the compact state: the held inert values stay in scratch_ (no copy per call).
-  void EvalCompact(double t, const double* y, double* ydot) {
+  // f, or its stiff part (Rhs::EvalStiff), on the compact state: the held inert values stay
+  // in scratch_ (no copy per call).
+  void EvalCompact(double t, const double* y, double* ydot, bool stiff = false) {
     for (size_t r = 0; r < k_; ++r) scratch_[active_[r]] = y[r];
-    rhs_->Eval(t, scratch_.data(), fscratch_.data());
+    if (stiff) {
+      rhs_->EvalStiff(t, scratch_.data(), fscratch_.data());
+    } else {
+      rhs_->Eval(t, scratch_.data(), fscratch_.data());
+    }
     for (size_t r = 0; r < k_; ++r) ydot[r] = fscratch_[active_[r]];
   }
 
@@ -258,14 +263,12 @@ class Cvode final : public Integrator {
   // LU buffer (CVODE's own path copies and scales a saved dense Jacobian at every update,
   // ≈ 24 % of the Huygens run). J is Decel's forward-difference quotient (Quotient), held
   // between updates. When the Rhs has a stiff part (Rhs::EvalStiff: connectors and kinematics,
-  // cheap) J is split, J = J_rest + J_stiff: a full quotient (the first, at least every
-  // kFullJacobianSteps steps, and when the Newton iteration fails again right after a cheap
-  // update) also stores J_rest = J − J_stiff, and every other update re-differences only
-  // J_stiff. Without a split, J is re-differenced whenever CVODE asks (jok false). What a spinning body turns with it — the bridle legs' directions and lever arms,
-  // in body axes — is then never stale, and the rest (aerodynamics, gravity, gyroscopic terms)
-  // changes slowly. Under the Huygens stabiliser the canopy spins at ≈ 43 deg/s: with a held
-  // J, Newton failed every ≈ 0.4 s and left errors that failed the error test
-  // (docs/integrators.md).
+  // cheap) J is split, J = J_rest + J_stiff: a full quotient (below) also stores
+  // J_rest = J − J_stiff, and every other update re-differences only J_stiff. What a spinning
+  // body turns with it — the bridle legs' directions and lever arms, in body axes — is then
+  // never stale, and the rest (aerodynamics, gravity, gyroscopic terms) changes slowly. Under the
+  // Huygens stabiliser the canopy spins at ≈ 43 deg/s: with a held J, Newton failed every ≈ 0.4 s
+  // and left errors that failed the error test (docs/integrators.md).
   static int LinearSystem(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix, sunbooleantype jok,
                           sunbooleantype* jcur, sunrealtype gamma, void* user, N_Vector tmp1,
                           N_Vector tmp2, N_Vector) {
@@ -289,19 +292,19 @@ class Cvode final : public Integrator {
     if (full) {
       ++self->full_jacobians_;
       self->full_step_ = steps;
-      self->Quotient(t, yd, N_VGetArrayPointer(fy), w, g1, &Cvode::EvalCompact, jac);
+      self->Quotient(t, yd, N_VGetArrayPointer(fy), w, g1, false, jac);
       self->have_jacobian_ = true;
       *jcur = SUNTRUE;
       if (self->split_) {
         double* rest = self->rest_.data();
-        self->EvalStiffCompact(t, yd, self->stiff0_.data());
-        self->Quotient(t, yd, self->stiff0_.data(), w, g1, &Cvode::EvalStiffCompact, rest);
+        self->EvalCompact(t, yd, self->stiff0_.data(), true);
+        self->Quotient(t, yd, self->stiff0_.data(), w, g1, true, rest);
         for (size_t i = 0; i < k * k; ++i) rest[i] = jac[i] - rest[i];
       }
     } else if (self->split_) {
       ++self->stiff_jacobians_;
-      self->EvalStiffCompact(t, yd, self->stiff0_.data());
-      self->Quotient(t, yd, self->stiff0_.data(), w, g1, &Cvode::EvalStiffCompact, jac);
+      self->EvalCompact(t, yd, self->stiff0_.data(), true);
+      self->Quotient(t, yd, self->stiff0_.data(), w, g1, true, jac);
       const double* rest = self->rest_.data();
       for (size_t i = 0; i < k * k; ++i) jac[i] += rest[i];
       *jcur = SUNFALSE;  // J_rest is held: a Newton failure asks for a full Jacobian
@@ -314,16 +317,15 @@ class Cvode final : public Integrator {
     return 0;
   }
 
-  // Forward-difference Jacobian of g (EvalCompact or EvalStiffCompact) at (t, y), g(t, y) = g0,
-  // into the column-major k×k `out`. CVODE's increment with one
-  // change: the magnitude |y_j| in δ_j = √ε·max(|y_j|, 1/w_j) (w the error weight) is capped at
+  // Forward-difference Jacobian of g = f, or of its stiff part if `stiff`, at (t, y),
+  // g(t, y) = g0, into the column-major k×k `out`. CVODE's increment with one change: the
+  // magnitude |y_j| in δ_j = √ε·max(|y_j|, 1/w_j) (w the error weight) is capped at
   // 1e3 (SI units). Positions are measured from the planet's centre: on Titan |p| ≈ 2.6e6 m
   // gives CVODE's δ ≈ 4 cm, more than the static stretch of a bridle leg under a Huygens
   // canopy (≈ 0.5 mm), so the quotient saw legs go slack and the Newton iteration kept failing
   // (Huygens multi-body to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with this one).
   // With the cap δ ≤ 15 µm for positions, still 3e4 ulps of p; other states are unchanged.
-  using CompactFn = void (Cvode::*)(double, const double*, double*);
-  void Quotient(double t, double* yd, const double* g0, const double* w, double* g1, CompactFn g,
+  void Quotient(double t, double* yd, const double* g0, const double* w, double* g1, bool stiff,
                 double* out) {
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
     const size_t k = k_;
@@ -333,18 +335,11 @@ class Cvode final : public Integrator {
       const double inc = srur * std::max(std::min(std::abs(yj), 1e3), 1.0 / w[j]);
       yd[j] = yj + inc;
       const double dy = yd[j] - yj;  // the increment actually represented
-      (this->*g)(t, yd, g1);
+      EvalCompact(t, yd, g1, stiff);
       yd[j] = yj;
       for (size_t i = 0; i < k; ++i) col[i] = (g1[i] - g0[i]) / dy;
-      if (g == &Cvode::EvalCompact) ++jacobian_evaluations_;
+      if (!stiff) ++jacobian_evaluations_;
     }
-  }
-
-  // The stiff part of f on the compact state (Rhs::EvalStiff).
-  void EvalStiffCompact(double t, const double* y, double* ydot) {
-    for (size_t r = 0; r < k_; ++r) scratch_[active_[r]] = y[r];
-    rhs_->EvalStiff(t, scratch_.data(), fscratch_.data());
-    for (size_t r = 0; r < k_; ++r) ydot[r] = fscratch_[active_[r]];
   }
 
   static int CompactRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -382,7 +377,7 @@ class Cvode final : public Integrator {
   long counted_before_ = 0;        // CVODE's derivative calls before the last (re)start
   long jacobian_evaluations_ = 0;  // derivative calls of the Jacobian (all runs)
   long full_jacobians_ = 0, stiff_jacobians_ = 0;  // quotients of each kind (all runs)
-  SolverStats stats_before_;       // CVODE's counters before the last (re)start
+  SolverStats stats_before_;                       // CVODE's counters before the last (re)start
   double t_ = 0.0;
 };
 
