@@ -62,6 +62,17 @@ struct Motion {
   Vec3 w_IB_B = Vec3::Zero();
 };
 Motion MotionOf(const BodySample& s) { return {s.p_I, s.v_I, s.R_IB, s.w_IB_B}; }
+// ... straight from a body's states `xb` (what Sample puts in the same fields).
+Motion MotionOf(const Body& body, const double* xb) {
+  Motion m;
+  m.p_I = Vec3(xb[slot::kPosition], xb[slot::kPosition + 1], xb[slot::kPosition + 2]);
+  m.v_I = Vec3(xb[slot::kVelocity], xb[slot::kVelocity + 1], xb[slot::kVelocity + 2]);
+  if (body.kind == BodyKind::kRigid6Dof) {
+    m.R_IB = DcmFromQuatArray(xb + slot::kQuaternion);
+    m.w_IB_B = Vec3(xb[slot::kRate], xb[slot::kRate + 1], xb[slot::kRate + 2]);
+  }
+  return m;
+}
 
 // A parachute's attachment point on its vehicle (the two-body riser's end, the multi-body
 // nominal confluence point, where the pack leaves) and that point's inertial velocity.
@@ -76,6 +87,20 @@ Attachment AttachmentOf(const decelerator::Parachute& c, bool rigid_vehicle, con
     v_att += v.R_IB * v.w_IB_B.cross(c.attach_B);
   }
   return {v.p_I + r_att, v_att};
+}
+
+// The two-body riser's tension [N] between the vehicle's attachment `att` and the canopy `b`,
+// with the hysteresis state e_max, and its direction `u` (from the canopy to the attachment),
+// as SampleParachute's two-body branch has them. False (nothing written) when the two points
+// nearly coincide, where SampleParachute takes the direction from the relative velocity.
+bool RiserTension(const decelerator::Parachute& c, const Attachment& att, const Motion& b,
+                  double e_max, Vec3* u, double* tension) {
+  const Vec3 dvec = att.p_I - b.p_I;
+  const double sep = dvec.norm();
+  if (!(sep > 1e-9 * std::max(1.0, c.line_length))) return false;
+  *u = dvec / sep;
+  *tension = c.connector.Force(sep - c.line_length, u->dot(att.v_I - b.v_I), e_max);
+  return true;
 }
 
 struct BridleLoads {
@@ -651,14 +676,7 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
   for (size_t i = 0; i < nb; ++i) {
     force_I[i].setZero();
     moment_B[i].setZero();
-    if (!d.active[i]) continue;
-    const double* xb = x + offsets_[i];
-    s[i].p_I = Vec3(xb[slot::kPosition], xb[slot::kPosition + 1], xb[slot::kPosition + 2]);
-    s[i].v_I = Vec3(xb[slot::kVelocity], xb[slot::kVelocity + 1], xb[slot::kVelocity + 2]);
-    if (bodies_[i].kind == BodyKind::kRigid6Dof) {
-      s[i].R_IB = DcmFromQuatArray(xb + slot::kQuaternion);
-      s[i].w_IB_B = Vec3(xb[slot::kRate], xb[slot::kRate + 1], xb[slot::kRate + 2]);
-    }
+    if (d.active[i]) s[i] = MotionOf(bodies_[i], x + offsets_[i]);
   }
   for (size_t p = 0; p < parachutes_.size(); ++p) {
     const decelerator::Parachute& c = parachutes_[p];
@@ -675,14 +693,12 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
       moment_B[c.vehicle] += bl.moment_on_vehicle_B;
     } else if (c.model == decelerator::ParachuteModel::kTwoBody) {
       // The riser of SampleParachute's two-body branch, without the canopy's drag and lift.
-      const Attachment att = AttachmentOf(c, rigid_vehicle, v);
-      const Vec3& v_att = att.v_I;
-      const Vec3 dvec = att.p_I - b.p_I;
-      const double sep = dvec.norm();
-      if (!(sep > 1e-9 * std::max(1.0, c.line_length))) continue;
-      const Vec3 u = dvec / sep;
-      const double f =
-          c.connector.Force(sep - c.line_length, u.dot(v_att - b.v_I), x[chute_offsets_[p] + 1]);
+      Vec3 u;
+      double f = 0.0;
+      if (!RiserTension(c, AttachmentOf(c, rigid_vehicle, v), b, x[chute_offsets_[p] + 1], &u,
+                        &f)) {
+        continue;
+      }
       force_I[c.body] += f * u;
       force_I[c.vehicle] -= f * u;
       if (rigid_vehicle) {
@@ -705,6 +721,33 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
     }
   }
   return true;
+}
+
+double System::ConnectorTension(size_t p, double t, const double* x,
+                                const DiscreteState& d) const {
+  const decelerator::Parachute& c = parachutes_[p];
+  if (d.chutes[p].phase == decelerator::ParachutePhase::kInflating &&
+      c.model != decelerator::ParachuteModel::kSimple) {
+    // The connector alone, from the two bodies' states: what SampleParachute computes for
+    // `tension` in these branches, without the environment, aerodynamics and body samples.
+    const bool rigid_vehicle = bodies_[c.vehicle].kind == BodyKind::kRigid6Dof;
+    const Motion v = MotionOf(bodies_[c.vehicle], x + offsets_[c.vehicle]);
+    const Motion b = MotionOf(bodies_[c.body], x + offsets_[c.body]);
+    if (c.model == decelerator::ParachuteModel::kMultiBody) {
+      ParachuteSample o;
+      EvaluateBridle(c, rigid_vehicle, v, b, &o);
+      return o.tension;
+    }
+    Vec3 u;
+    double tension = 0.0;
+    if (RiserTension(c, AttachmentOf(c, rigid_vehicle, v), b, x[chute_offsets_[p] + 1], &u,
+                     &tension)) {
+      return tension;
+    }
+  }
+  ParachuteSample ps;
+  SampleParachute(p, t, x, d, &ps);
+  return ps.tension;
 }
 
 void System::Normalize(double* x) const {

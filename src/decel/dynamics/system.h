@@ -192,6 +192,12 @@ class System {
                        const BodySample* vehicle, const BodySample* canopy,
                        ParachuteSample* out) const;
 
+  /// The connector tension of parachute p at (t, x) [N]: SampleParachute's `tension`, bit for
+  /// bit. For an inflating multi-body bridle or two-body riser it is computed from the two
+  /// bodies' states alone (no environment, aerodynamics or body samples): the load tracking
+  /// samples it several times a step.
+  double ConnectorTension(size_t p, double t, const double* x, const DiscreteState& d) const;
+
   // Parachute state changes, applied by event actions (events/parachute_actions.h).
   /// Deployment starts: the pack leaves the vehicle at the attachment point with the
   /// ejection speed along the deployment direction (momentum conserved).

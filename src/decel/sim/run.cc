@@ -180,9 +180,7 @@ class Runner {
   };
 
   double Tension(size_t p, double t, const double* x) {
-    dynamics::ParachuteSample ps;
-    sys_.SampleParachute(p, t, x, d_, &ps);
-    return ps.tension;
+    return sys_.ConnectorTension(p, t, x, d_);
   }
 
   double TensionAt(size_t p, double t0, double h, double th) {
@@ -238,8 +236,6 @@ class Runner {
       for (int j = 1; j < 5; ++j) {
         if (f[j] > f[jb]) jb = j;
       }
-      // Refine with the parabola through the largest sample and its neighbours (one more
-      // evaluation at its vertex): the dense output is smooth within a step.
       // Refine with parabolas through the largest sample and its neighbours, narrowing the
       // bracket each pass (the dense output is smooth within a step). At an end of the step
       // the bracket is its outer quarter, with a midpoint sample.
