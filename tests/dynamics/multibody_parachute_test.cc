@@ -256,5 +256,26 @@ TEST(TwoBody, StiffPartIsTheRiserAndTheKinematics) {
   }
 }
 
+// The load tracking's tension (System::ConnectorTension, from the two bodies' states alone) is
+// SampleParachute's, bit for bit, for both connector models, taut and slack.
+TEST(Connector, TensionFromTheStatesIsTheSampledTension) {
+  for (const std::string model : {"multibody", "two_body"}) {
+    StretchedPair sp = MakeStretched(model);
+    const dynamics::System& sys = sp.deck.model->system;
+    double* xp = sp.x.data() + sys.offset(sp.pay);
+    double* xc = sp.x.data() + sys.offset(sp.can);
+    for (int k = 0; k < 3; ++k) xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);  // rad/s
+    for (int k = 0; k < 3; ++k) xc[dynamics::slot::kVelocity + k] += 0.5 * sp.away[k];  // m/s
+    for (const double shift : {0.0, -0.05}) {  // m along `away`: taut, then slack
+      for (int k = 0; k < 3; ++k) xc[dynamics::slot::kPosition + k] += shift * sp.away[k];
+      dynamics::ParachuteSample ps;
+      sys.SampleParachute(0, 0.0, sp.x.data(), sp.d, &ps);
+      if (shift == 0.0) EXPECT_GT(ps.tension, 100.0) << model;  // N
+      if (shift < 0.0) EXPECT_EQ(ps.tension, 0.0) << model;
+      EXPECT_EQ(sys.ConnectorTension(0, 0.0, sp.x.data(), sp.d), ps.tension) << model;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace decel
