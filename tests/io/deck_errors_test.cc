@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "decel/io/deck.h"
 #include "support/run_deck.h"
@@ -158,6 +160,29 @@ TEST(DeckErrors, IncludeCycleIsAnError) {
     e = err.what();
   }
   EXPECT_NE(e.find("include cycle"), std::string::npos) << e;
+}
+
+
+// Absolute tolerances by kind of state carry their units (SI inside), a wrong one is an
+// error at its key, and the state layout tells each state's kind.
+TEST(DeckErrors, AbsoluteToleranceByKind) {
+  const std::string with =
+      Replace(kGood, "end_time: 10 s",
+              "end_time: 10 s\nintegrator: {atol: 1e-8, atol_rate: 1 deg/s, atol_position: 1 mm}");
+  const io::CompiledDeck deck = io::LoadDeckFromText(with, "kinds.yaml");
+  const sim::IntegratorSettings& is = deck.model->integrator;
+  EXPECT_DOUBLE_EQ(is.atol_rate, std::numbers::pi / 180.0);
+  EXPECT_DOUBLE_EQ(is.atol_position, 1e-3);
+  EXPECT_TRUE(std::isnan(is.atol_velocity));
+  const dynamics::System& sys = deck.model->system;
+  ASSERT_EQ(sys.state_size(), 6u);  // a point mass: position, velocity
+  EXPECT_EQ(sys.state_kind(2), dynamics::StateKind::kPosition);
+  EXPECT_EQ(sys.state_kind(3), dynamics::StateKind::kVelocity);
+  const std::string e = Errors(Replace(kGood, "end_time: 10 s",
+                                       "end_time: 10 s\nintegrator: {atol_rate: 1e-5 m/s}"));
+  EXPECT_NE(e.find("test.yaml:12:25: error: integrator.atol_rate: incompatible unit 'm/s'"),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace

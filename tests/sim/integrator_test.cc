@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
+
+#include "decel/sim/cvode_integrator.h"
 
 namespace decel::sim {
 namespace {
@@ -106,6 +111,91 @@ TEST(Dopri5, FifthOrderOnFixedSteps) {
     return std::hypot(x[0] - std::cos(10.0), x[1] + std::sin(10.0));
   };
   EXPECT_NEAR(std::log2(err(0.1) / err(0.05)), 5.0, 0.3);
+}
+
+
+// Two independent oscillators, a slow one (states 0, 1: ω = 1) and a fast one (states 2, 3:
+// ω = 10), both started at x = 1, v = 0: x = cos ωt.
+class TwoOscillators final : public Rhs {
+ public:
+  void Eval(double, const double* x, double* f) const override {
+    f[0] = x[1];
+    f[1] = -x[0];
+    f[2] = x[3];
+    f[3] = -kFast * kFast * x[2];
+  }
+  static constexpr double kFast = 10.0;  // rad/s
+};
+
+struct TwoOscillatorRun {
+  double slow_error = 0.0;  // |x − cos t| of the slow oscillator at the end
+  double fast_error = 0.0;
+  long steps = 0;
+};
+
+// DOPRI5 or CVODE BDF to t = 10 s with absolute tolerance `slow` on the slow oscillator's
+// states and `fast` on the fast one's (rtol negligible).
+TwoOscillatorRun RunTwoOscillators(bool bdf, double slow, double fast) {
+  constexpr double kEnd = 10.0;
+  const std::vector<double> atol = {slow, slow, fast, fast};
+  std::unique_ptr<Integrator> integ;
+  if (bdf) {
+    CvodeSettings s;
+    s.rtol = 1e-14;
+    s.atol_state = atol;
+    integ = MakeCvode(4, s);
+  } else {
+    Dopri5Settings s{1e-14, 0.0};
+    s.atol_state = atol;
+    integ = std::make_unique<Dopri5>(4, s);
+  }
+  const TwoOscillators f;
+  double x[4] = {1.0, 0.0, 1.0, 0.0}, f0[4], x1[4], f1[4];
+  double t = 0.0, h = 1e-3;
+  f.Eval(t, x, f0);
+  integ->Reset(t, x);
+  TwoOscillatorRun out;
+  while (t < kEnd) {
+    const double step = std::min(bdf ? kEnd - t : h, kEnd - t);
+    const StepOutcome o = integ->Step(f, t, x, f0, step, x1, f1);
+    if (o.failure) {
+      ADD_FAILURE() << o.failure;
+      break;
+    }
+    if (!bdf) h = o.h_next;
+    if (!o.accepted) continue;
+    t += bdf ? o.h_taken : step;
+    std::copy(x1, x1 + 4, x);
+    std::copy(f1, f1 + 4, f0);
+    ++out.steps;
+  }
+  out.slow_error = std::abs(x[0] - std::cos(kEnd));
+  out.fast_error = std::abs(x[2] - std::cos(TwoOscillators::kFast * kEnd));
+  return out;
+}
+
+// Absolute tolerances by state (IntegratorSettings::atol_position ... atol_rate give them by
+// kind of state): each state is held to its own. With a loose tolerance on the fast
+// oscillator only, the tight slow one sets the steps and keeps its accuracy, the fast one is
+// no longer held to 1e-10 (far fewer steps, a larger error), and loosening the slow one too
+// costs it its accuracy: the step size follows whichever state is held tightest for its
+// dynamics, as an error norm weighted state by state must.
+TEST(AbsoluteTolerance, EachStateIsHeldToItsOwn) {
+  for (const bool bdf : {false, true}) {
+    if (bdf && !HaveCvode()) continue;
+    const TwoOscillatorRun tight = RunTwoOscillators(bdf, 1e-10, 1e-10);
+    const TwoOscillatorRun mixed = RunTwoOscillators(bdf, 1e-10, 1e-2);
+    const TwoOscillatorRun loose = RunTwoOscillators(bdf, 1e-2, 1e-2);
+    const char* which = bdf ? "BDF" : "DOPRI5";
+    // Global error over 10 s at a local tolerance of 1e-10: well under 1e-6.
+    EXPECT_LT(tight.slow_error, 1e-6) << which;
+    EXPECT_LT(tight.fast_error, 1e-6) << which;
+    EXPECT_LT(mixed.slow_error, 1e-6) << which;
+    EXPECT_GT(mixed.fast_error, 100.0 * tight.fast_error) << which;
+    EXPECT_GT(tight.steps, 3 * mixed.steps) << which;
+    EXPECT_GT(mixed.steps, loose.steps) << which;  // the slow one now sets them
+    EXPECT_GT(loose.slow_error, 100.0 * mixed.slow_error) << which;
+  }
 }
 
 }  // namespace

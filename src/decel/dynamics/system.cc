@@ -723,6 +723,18 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
   return true;
 }
 
+StateKind System::state_kind(size_t j) const {
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    if (j < offsets_[i] || j >= offsets_[i] + bodies_[i].state_size()) continue;
+    const size_t k = j - offsets_[i];
+    return k < slot::kVelocity     ? StateKind::kPosition
+           : k < slot::kQuaternion ? StateKind::kVelocity
+           : k < slot::kRate       ? StateKind::kAttitude
+                                   : StateKind::kRate;
+  }
+  return StateKind::kPosition;  // the parachutes' lengths
+}
+
 double System::ConnectorTension(size_t p, double t, const double* x,
                                 const DiscreteState& d) const {
   const decelerator::Parachute& c = parachutes_[p];

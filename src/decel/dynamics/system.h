@@ -115,6 +115,15 @@ struct BodySample {
   bool wind_out_of_range = false;
 };
 
+/// What a state component is, for absolute tolerances by kind (sim::IntegratorSettings).
+enum class StateKind {
+  kPosition,  ///< body position, or a parachute's length state (deployed length, elongation,
+              ///< travel) [m]
+  kVelocity,  ///< [m/s]
+  kAttitude,  ///< quaternion component [1]
+  kRate,      ///< body rate [rad/s]
+};
+
 class System {
  public:
   static constexpr size_t kMaxBodies = 16;
@@ -137,6 +146,8 @@ class System {
   /// but while inflating; all three while stowed or released). Such a state keeps its value, so
   /// an implicit integrator may hold it out of its Newton system.
   bool StateInert(size_t j, const DiscreteState& d) const;
+  /// The kind of state component j.
+  StateKind state_kind(size_t j) const;
   const Body& body(size_t i) const { return bodies_[i]; }
   const std::vector<Body>& bodies() const { return bodies_; }
   const Environment& environment() const { return env_; }

@@ -367,6 +367,15 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
     is.step = ir.Quantity("step", dim::kTime, is.step, MapReader::Positive());
     is.rtol = ir.Number("rtol", is.rtol, {1e-15, 1.0});
     is.atol = ir.Number("atol", is.atol, {0.0, std::nullopt, true});
+    // Absolute tolerances by kind of state, each with its unit (docs/integrators.md).
+    const auto nan = std::numeric_limits<double>::quiet_NaN();
+    is.atol_position =
+        ir.OptionalQuantity("atol_position", dim::kLength, MapReader::Positive()).value_or(nan);
+    is.atol_velocity =
+        ir.OptionalQuantity("atol_velocity", dim::kSpeed, MapReader::Positive()).value_or(nan);
+    is.atol_attitude = ir.Number("atol_attitude", nan, {0.0, std::nullopt, true});
+    is.atol_rate =
+        ir.OptionalQuantity("atol_rate", dim::kAngularRate, MapReader::Positive()).value_or(nan);
     is.max_step = ir.Quantity("max_step", dim::kTime, is.max_step, MapReader::Positive());
     is.initial_step = ir.Quantity("initial_step", dim::kTime, 0.0, MapReader::NonNegative());
     is.event_tolerance =

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 #include "decel/sim/recorder.h"
 
@@ -143,6 +144,14 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
   } else {
     integ["rtol"] = m.integrator.rtol;
     integ["atol"] = m.integrator.atol;
+    const std::pair<const char*, double> by_kind[] = {
+        {"atol_position_m", m.integrator.atol_position},
+        {"atol_velocity_m_s", m.integrator.atol_velocity},
+        {"atol_attitude", m.integrator.atol_attitude},
+        {"atol_rate_rad_s", m.integrator.atol_rate}};
+    for (const auto& [key, value] : by_kind) {
+      if (!std::isnan(value)) integ[key] = value;
+    }
     integ["max_step_s"] = m.integrator.max_step;
     integ["initial_step_s"] = m.integrator.initial_step;
     integ["max_steps"] = m.integrator.max_steps;

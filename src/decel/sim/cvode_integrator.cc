@@ -109,13 +109,14 @@ class Cvode final : public Integrator {
       const auto kk = static_cast<sunindextype>(k);
       y_ = N_VNew_Serial(kk, ctx_);
       dky_ = N_VNew_Serial(kk, ctx_);
+      abstol_ = N_VNew_Serial(kk, ctx_);
       A_ = SUNDenseMatrix(kk, kk, ctx_);
       ls_ = MakeLinearSolver();
       mem_ = CVodeCreate(CV_BDF, ctx_);
-      if (!y_ || !dky_ || !A_ || !ls_ || !mem_) return false;
+      if (!y_ || !dky_ || !abstol_ || !A_ || !ls_ || !mem_) return false;
       Gather(full_.data(), N_VGetArrayPointer(y_));
       if (CVodeInit(mem_, &Cvode::CompactRhs, t_, y_) != CV_SUCCESS) return false;
-      CVodeSStolerances(mem_, s_.rtol, s_.atol);
+      if (s_.atol_state.empty()) CVodeSStolerances(mem_, s_.rtol, s_.atol);
       CVodeSetLinearSolver(mem_, ls_, A_);
       CVodeSetLinSysFn(mem_, &Cvode::LinearSystem);
       CVodeSetMaxNumSteps(mem_, s_.max_internal_steps);
@@ -129,6 +130,12 @@ class Cvode final : public Integrator {
       Gather(full_.data(), N_VGetArrayPointer(y_));
       if (CVodeReInit(mem_, t_, y_) != CV_SUCCESS) return false;
     }
+    if (!s_.atol_state.empty()) {
+      // Per-state tolerances of the active states (the set may differ at the same size;
+      // CVODE copies the vector).
+      Gather(s_.atol_state.data(), N_VGetArrayPointer(abstol_));
+      if (CVodeSVtolerances(mem_, s_.rtol, abstol_) != CV_SUCCESS) return false;
+    }
     // The split Jacobian (see LinearSystem) when the Rhs has a stiff part.
     split_ = rhs_->EvalStiff(t_, scratch_.data(), fscratch_.data());
     have_jacobian_ = false;
@@ -141,8 +148,10 @@ class Cvode final : public Integrator {
     if (ls_) SUNLinSolFree(ls_);
     if (A_) SUNMatDestroy(A_);
     if (dky_) N_VDestroy(dky_);
+    if (abstol_) N_VDestroy(abstol_);
     if (y_) N_VDestroy(y_);
     mem_ = nullptr, ls_ = nullptr, A_ = nullptr, dky_ = nullptr, y_ = nullptr;
+    abstol_ = nullptr;
   }
 
   SolverStats stats() const override {
@@ -368,7 +377,7 @@ class Cvode final : public Integrator {
   std::vector<double> work_ = std::vector<double>(n_);
   std::vector<double> x0_ = std::vector<double>(n_);  // start of the last step
   SUNContext ctx_ = nullptr;
-  N_Vector y_ = nullptr, dky_ = nullptr;
+  N_Vector y_ = nullptr, dky_ = nullptr, abstol_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
   void* mem_ = nullptr;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "decel/sim/integrator.h"
 
@@ -13,6 +14,8 @@ namespace decel::sim {
 struct CvodeSettings {
   double rtol = 1e-8;
   double atol = 1e-8;
+  /// Absolute tolerance of each state (size n), replacing `atol` when not empty.
+  std::vector<double> atol_state;
   long max_internal_steps = 100000;
   int max_order = 5;
   /// CVODE's Newton convergence coefficient (its default 0.1): the iteration stops when its

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace decel::sim {
 
@@ -70,7 +71,8 @@ constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700
 
 Dopri5::Dopri5(size_t n, Dopri5Settings s)
     : Integrator(n),
-      s_(s),
+      s_(std::move(s)),
+      atol_(s_.atol_state.size() == n ? s_.atol_state : std::vector<double>(n, s_.atol)),
       k2_(n), k3_(n), k4_(n), k5_(n), k6_(n), tmp_(n),
       r1_(n), r2_(n), r3_(n), r4_(n), r5_(n) {}
 
@@ -105,7 +107,7 @@ StepOutcome Dopri5::Step(const Rhs& f, double t, const double* x, const double* 
   for (size_t i = 0; i < n; ++i) {
     const double e = h * (e1 * k1[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] +
                           e7 * k7[i]);
-    const double sc = s_.atol + s_.rtol * std::max(std::abs(x[i]), std::abs(x1[i]));
+    const double sc = atol_[i] + s_.rtol * std::max(std::abs(x[i]), std::abs(x1[i]));
     sum += (e / sc) * (e / sc);
   }
   const double err = std::sqrt(sum / static_cast<double>(n));
@@ -151,7 +153,7 @@ double Dopri5::InitialStep(const Rhs& f, double t, const double* x, const double
   const size_t n = n_;
   double dnf = 0.0, dny = 0.0;
   for (size_t i = 0; i < n; ++i) {
-    const double sk = s_.atol + s_.rtol * std::abs(x[i]);
+    const double sk = atol_[i] + s_.rtol * std::abs(x[i]);
     dnf += (f0[i] / sk) * (f0[i] / sk);
     dny += (x[i] / sk) * (x[i] / sk);
   }
@@ -162,7 +164,7 @@ double Dopri5::InitialStep(const Rhs& f, double t, const double* x, const double
   ++evaluations_;
   double der2 = 0.0;
   for (size_t i = 0; i < n; ++i) {
-    const double sk = s_.atol + s_.rtol * std::abs(x[i]);
+    const double sk = atol_[i] + s_.rtol * std::abs(x[i]);
     const double d = (k2_[i] - f0[i]) / sk;
     der2 += d * d;
   }

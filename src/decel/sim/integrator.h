@@ -110,6 +110,8 @@ class Rk4 final : public Integrator {
 struct Dopri5Settings {
   double rtol = 1e-9;
   double atol = 1e-9;
+  /// Absolute tolerance of each state (size n), replacing `atol` when not empty.
+  std::vector<double> atol_state;
   double safety = 0.9;
   double fac_min = 0.2;
   double fac_max = 5.0;
@@ -127,6 +129,7 @@ class Dopri5 final : public Integrator {
 
  private:
   Dopri5Settings s_;
+  std::vector<double> atol_;  // per state: s_.atol_state, or s_.atol for all
   std::vector<double> k2_, k3_, k4_, k5_, k6_, tmp_;
   std::vector<double> r1_, r2_, r3_, r4_, r5_;  // dense-output coefficients
 };

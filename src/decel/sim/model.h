@@ -19,6 +19,13 @@ struct IntegratorSettings {
   double step = 0.01;         ///< RK4 step [s]
   double rtol = 1e-10;        ///< DOPRI5 relative tolerance
   double atol = 1e-8;         ///< DOPRI5 absolute tolerance (state units, SI)
+  /// Absolute tolerances by kind of state (dynamics::StateKind), each overriding `atol` where
+  /// it is set (NaN: `atol`): body positions and parachute lengths [m], velocities [m/s],
+  /// attitude quaternion components [1], body rates [rad/s]. DOPRI5 and BDF.
+  double atol_position = std::numeric_limits<double>::quiet_NaN();
+  double atol_velocity = std::numeric_limits<double>::quiet_NaN();
+  double atol_attitude = std::numeric_limits<double>::quiet_NaN();
+  double atol_rate = std::numeric_limits<double>::quiet_NaN();
   double max_step = 1.0;      ///< DOPRI5 largest step [s]
   double initial_step = 0.0;  ///< DOPRI5 first step [s]; 0 = automatic
   double min_step = 1e-12;    ///< a smaller DOPRI5 step is a failure ("step size collapsed")

@@ -89,11 +89,29 @@ class Runner {
     if (s.method == Method::kRk4) {
       integ_ = std::make_unique<Rk4>(n_);
     } else if (s.method == Method::kBdf) {
-      integ_ = MakeCvode(n_, CvodeSettings{s.rtol, s.atol, 1000000, 5});
+      integ_ = MakeCvode(n_, CvodeSettings{s.rtol, s.atol, AtolByState(m), 1000000, 5});
       if (!integ_) throw std::runtime_error("this build of Decel has no SUNDIALS CVODE (bdf)");
     } else {
-      integ_ = std::make_unique<Dopri5>(n_, Dopri5Settings{s.rtol, s.atol});
+      Dopri5Settings ds{s.rtol, s.atol};
+      ds.atol_state = AtolByState(m);
+      integ_ = std::make_unique<Dopri5>(n_, std::move(ds));
     }
+  }
+
+  // The absolute tolerance of each state from the per-kind settings, or empty when none is
+  // set (the integrators then use the one `atol`).
+  static std::vector<double> AtolByState(const Model& m) {
+    const IntegratorSettings& s = m.integrator;
+    const double by_kind[] = {s.atol_position, s.atol_velocity, s.atol_attitude, s.atol_rate};
+    if (std::none_of(std::begin(by_kind), std::end(by_kind), [](double a) { return !std::isnan(a); })) {
+      return {};
+    }
+    std::vector<double> atol(m.system.state_size(), s.atol);
+    for (size_t j = 0; j < atol.size(); ++j) {
+      const double a = by_kind[static_cast<size_t>(m.system.state_kind(j))];
+      if (!std::isnan(a)) atol[j] = a;
+    }
+    return atol;
   }
 
   RunResult Go() {
