@@ -256,6 +256,61 @@ TEST(TwoBody, StiffPartIsTheRiserAndTheKinematics) {
   }
 }
 
+// The analytic Jacobian of the stiff part (System::StiffJacobian: kinematics and bridle legs)
+// against central differences of StiffDerivatives, with the two bodies moving, turning and
+// tilted (every block of eq. 1's chain rule is exercised); a two-body riser has none (the
+// integrator then differences).
+TEST(MultiBody, StiffJacobianIsTheDerivativeOfTheStiffPart) {
+  StretchedPair sp = MakeStretched("multibody");
+  const dynamics::System& sys = sp.deck.model->system;
+  std::vector<double>& x = sp.x;
+  double* xp = x.data() + sys.offset(sp.pay);
+  double* xc = x.data() + sys.offset(sp.can);
+  for (int k = 0; k < 3; ++k) {
+    xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);           // rad/s
+    xc[dynamics::slot::kRate + k] = -0.3 + 0.25 * k;         // rad/s
+    xc[dynamics::slot::kVelocity + k] += 0.4 * sp.away[k];   // m/s: legs lengthening
+  }
+  // Tilt both bodies a little (≈ 0.2 and 0.1 degrees: the confluence point moves ≈ 1 cm) with
+  // the legs stretched 3 cm, and keep the quaternions unit.
+  for (int k = 0; k < 3; ++k) xc[dynamics::slot::kPosition + k] += 0.03 * sp.away[k];  // m
+  const double tilt_p[4] = {1.0, 1e-3, 2e-3, -1.5e-3}, tilt_c[4] = {1.0, -1.2e-3, 6e-4, 1.7e-3};
+  auto compose = [](double* q, const double* r) {
+    const Quat a(q[0], q[1], q[2], q[3]), b(r[0], r[1], r[2], r[3]);
+    const Quat c = (a * b).normalized();
+    q[0] = c.w(), q[1] = c.x(), q[2] = c.y(), q[3] = c.z();
+  };
+  compose(xp + dynamics::slot::kQuaternion, tilt_p);
+  compose(xc + dynamics::slot::kQuaternion, tilt_c);
+  const size_t n = sys.state_size();
+  std::vector<int> compact(n);
+  for (size_t j = 0; j < n; ++j) compact[j] = static_cast<int>(j);
+  std::vector<double> jac(n * n);
+  ASSERT_TRUE(sys.StiffJacobian(0.0, x.data(), sp.d, compact.data(), n, jac.data()));
+  dynamics::ParachuteSample ps;
+  sys.SampleParachute(0, 0.0, x.data(), sp.d, &ps);
+  for (size_t i = 0; i < 3; ++i) ASSERT_GT(ps.leg_force[i], 10.0) << "leg " << i;  // N, taut
+  std::vector<double> up(n), down(n);
+  double largest = 0.0;
+  for (double v : jac) largest = std::max(largest, std::abs(v));
+  for (size_t j = 0; j < n; ++j) {
+    const double xj = x[j], h = 1e-7 * std::max(1.0, std::abs(xj));
+    x[j] = xj + h;
+    sys.StiffDerivatives(0.0, x.data(), sp.d, up.data());
+    x[j] = xj - h;
+    sys.StiffDerivatives(0.0, x.data(), sp.d, down.data());
+    x[j] = xj;
+    for (size_t i = 0; i < n; ++i) {
+      const double fd = (up[i] - down[i]) / (2.0 * h);
+      EXPECT_NEAR(jac[j * n + i], fd, 1e-6 * largest + 1e-5 * std::abs(fd))
+          << "row " << i << ", column " << j;
+    }
+  }
+  StretchedPair two = MakeStretched("two_body");
+  EXPECT_FALSE(two.deck.model->system.StiffJacobian(0.0, two.x.data(), two.d, compact.data(),
+                                                     two.x.size(), jac.data()));
+}
+
 // The load tracking's tension (System::ConnectorTension, from the two bodies' states alone) is
 // SampleParachute's, bit for bit, for both connector models, taut and slack.
 TEST(Connector, TensionFromTheStatesIsTheSampledTension) {

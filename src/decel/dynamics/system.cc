@@ -723,6 +723,180 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
   return true;
 }
 
+namespace {
+
+using Mat34 = Eigen::Matrix<double, 3, 4>;
+using Mat3x13 = Eigen::Matrix<double, 3, 13>;
+
+Mat3 Skew(const Vec3& a) {
+  Mat3 s;
+  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return s;
+}
+
+// ∂(R(q̂)·a)/∂q (columns w, x, y, z) for a scalar-first quaternion q normalised on the fly
+// (DcmFromQuatArray), or of R(q̂)ᵀ·a if `transpose`. With v the vector part and s = ±1,
+// N(q) = (w² − |v|²)·a + 2(v·a)·v + 2s·w·(v × a) = |q|²·R(q̂)·a (s = −1: R(q̂)ᵀ·a), so
+// ∂(N/|q|²)/∂q = (∂N/∂q − 2·R(q̂)a·qᵀ)/|q|².
+Mat34 RotationDerivative(const double* q, const Vec3& a, bool transpose) {
+  const double w = q[0];
+  const Vec3 v(q[1], q[2], q[3]);
+  const double s = transpose ? -1.0 : 1.0;
+  const double n2 = w * w + v.squaredNorm();
+  const Vec3 vxa = v.cross(a);
+  const Vec3 ra = ((w * w - v.squaredNorm()) * a + 2.0 * v.dot(a) * v + 2.0 * s * w * vxa) / n2;
+  Mat34 dn;
+  dn.col(0) = 2.0 * w * a + 2.0 * s * vxa;
+  dn.rightCols<3>() = -2.0 * a * v.transpose() + 2.0 * v * a.transpose() +
+                      2.0 * v.dot(a) * Mat3::Identity() - 2.0 * s * w * Skew(a);
+  const Eigen::Matrix<double, 1, 4> qt(w, v.x(), v.y(), v.z());
+  return (dn - 2.0 * ra * qt) / n2;
+}
+
+}  // namespace
+
+bool System::StiffJacobian(double t, const double* x, const DiscreteState& d, const int* compact,
+                           size_t k, double* J) const {
+  (void)t;
+  using decelerator::ParachuteModel;
+  using decelerator::ParachutePhase;
+  if (planar_.enabled) return false;
+  auto attached = [&](size_t p) {
+    const decelerator::Parachute& c = parachutes_[p];
+    return d.chutes[p].phase == ParachutePhase::kInflating && d.active[c.vehicle] &&
+           d.active[c.body];
+  };
+  for (size_t p = 0; p < parachutes_.size(); ++p) {
+    const decelerator::Parachute& c = parachutes_[p];
+    if (!attached(p)) continue;
+    if (c.model == ParachuteModel::kTwoBody) return false;
+    if (c.model == ParachuteModel::kMultiBody && !c.swivel && c.swivel_damping > 0.0) {
+      return false;
+    }
+  }
+  std::fill(J, J + k * k, 0.0);
+  auto add = [&](size_t row, size_t col, double value) {
+    const int r = compact[row], cc = compact[col];
+    if (r >= 0 && cc >= 0) J[static_cast<size_t>(cc) * k + static_cast<size_t>(r)] += value;
+  };
+  // Kinematics: ṗ = v, q̇ = ½ q ⊗ (0, ω) (QuatDerivative).
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    if (!d.active[i]) continue;
+    const size_t o = offsets_[i];
+    for (size_t a = 0; a < 3; ++a) add(o + slot::kPosition + a, o + slot::kVelocity + a, 1.0);
+    if (bodies_[i].kind != BodyKind::kRigid6Dof) continue;
+    const double* q = x + o + slot::kQuaternion;
+    const double* w = x + o + slot::kRate;
+    const double dq_dq[4][4] = {{0.0, -w[0], -w[1], -w[2]},
+                                {w[0], 0.0, w[2], -w[1]},
+                                {w[1], -w[2], 0.0, w[0]},
+                                {w[2], w[1], -w[0], 0.0}};
+    const double dq_dw[4][3] = {{-q[1], -q[2], -q[3]},
+                                {q[0], -q[3], q[2]},
+                                {q[3], q[0], -q[1]},
+                                {-q[2], q[1], q[0]}};
+    for (size_t r = 0; r < 4; ++r) {
+      for (size_t c = 0; c < 4; ++c) {
+        add(o + slot::kQuaternion + r, o + slot::kQuaternion + c, 0.5 * dq_dq[r][c]);
+      }
+      for (size_t c = 0; c < 3; ++c) {
+        add(o + slot::kQuaternion + r, o + slot::kRate + c, 0.5 * dq_dw[r][c]);
+      }
+    }
+  }
+  // Bridle legs (EvaluateBridle): F_i = f_i·u_i on the vehicle at its point r_i, −F_i on the
+  // canopy at the confluence point ℓ = (line length, 0, 0). With dl = C − P_i, w = Ċ − Ṗ_i,
+  // e = |dl| − L0, ė = u·w and P = I − u·uᵀ:
+  //   ∂F_i = [u·(f_e·uᵀ + f_ė·wᵀP/|dl|) + f·P/|dl|]·∂dl + f_ė·u·uᵀ·∂w,
+  // with dl and w through the states of both bodies (positions, velocities, attitudes, rates).
+  for (size_t p = 0; p < parachutes_.size(); ++p) {
+    const decelerator::Parachute& c = parachutes_[p];
+    if (!attached(p) || c.model != ParachuteModel::kMultiBody) continue;
+    const bool rigid_vehicle = bodies_[c.vehicle].kind == BodyKind::kRigid6Dof;
+    const size_t ov = offsets_[c.vehicle], oc = offsets_[c.body];
+    const Motion v = MotionOf(bodies_[c.vehicle], x + ov);
+    const Motion b = MotionOf(bodies_[c.body], x + oc);
+    const double* qv = x + ov + slot::kQuaternion;
+    const double* qc = x + oc + slot::kQuaternion;
+    const Vec3 ell(c.line_length, 0.0, 0.0);
+    const Vec3 conf = b.p_I + b.R_IB * ell;
+    const Vec3 v_conf = b.v_I + b.R_IB * b.w_IB_B.cross(ell);
+    const Mat34 d_conf_q = RotationDerivative(qc, ell, false);
+    const Mat34 d_vconf_q = RotationDerivative(qc, b.w_IB_B.cross(ell), false);
+    const Mat3 d_vconf_w = -b.R_IB * Skew(ell);
+    // ∂(ΣF)/∂(canopy states), ∂(ΣF)/∂(vehicle states), ∂(vehicle moment)/∂(each).
+    Mat3x13 f_c = Mat3x13::Zero(), f_v = Mat3x13::Zero();
+    Mat3x13 mv_c = Mat3x13::Zero(), mv_v = Mat3x13::Zero();
+    Vec3 total = Vec3::Zero();
+    for (size_t i = 0; i < c.legs.size(); ++i) {
+      const Vec3& r_i = c.legs[i].vehicle_point_B;
+      const Vec3 p_i = v.p_I + (rigid_vehicle ? Vec3(v.R_IB * r_i) : Vec3::Zero());
+      const Vec3 v_i = v.v_I + (rigid_vehicle ? Vec3(v.R_IB * v.w_IB_B.cross(r_i)) : Vec3::Zero());
+      const Vec3 dl = conf - p_i;
+      const double len = dl.norm();
+      if (!(len > 0.0)) continue;
+      const Vec3 u = dl / len;
+      const Vec3 wr = v_conf - v_i;
+      const double e = len - c.legs[i].rest_length, e_rate = u.dot(wr);
+      const double f = c.leg_law.Force(e, e_rate, e);
+      // The law's slopes by forward difference (one-sided at slack, as a quotient is).
+      const double de = 1e-9 * std::max(1.0, std::abs(e));
+      const double dr = 1e-9 * std::max(1.0, std::abs(e_rate));
+      const double f_e = (c.leg_law.Force(e + de, e_rate, e + de) - f) / de;
+      const double f_r = (c.leg_law.Force(e, e_rate + dr, e) - f) / dr;
+      const Mat3 proj = Mat3::Identity() - u * u.transpose();
+      const Mat3 a = u * (f_e * u.transpose() + f_r * wr.transpose() * proj / len) + f * proj / len;
+      const Mat3 bw = f_r * u * u.transpose();
+      Mat3x13 g_c = Mat3x13::Zero(), g_v = Mat3x13::Zero();  // ∂F_i
+      g_c.block<3, 3>(0, slot::kPosition) = a;
+      g_c.block<3, 3>(0, slot::kVelocity) = bw;
+      g_c.block<3, 4>(0, slot::kQuaternion) = a * d_conf_q + bw * d_vconf_q;
+      g_c.block<3, 3>(0, slot::kRate) = bw * d_vconf_w;
+      g_v.block<3, 3>(0, slot::kPosition) = -a;
+      g_v.block<3, 3>(0, slot::kVelocity) = -bw;
+      const Vec3 fi = f * u;
+      total += fi;
+      if (rigid_vehicle) {
+        g_v.block<3, 4>(0, slot::kQuaternion) =
+            -a * RotationDerivative(qv, r_i, false) -
+            bw * RotationDerivative(qv, v.w_IB_B.cross(r_i), false);
+        g_v.block<3, 3>(0, slot::kRate) = bw * v.R_IB * Skew(r_i);
+        // Vehicle moment r_i × (R_vᵀ·F_i).
+        const Mat3 lever = Skew(r_i) * v.R_IB.transpose();
+        mv_c += lever * g_c;
+        mv_v += lever * g_v;
+        mv_v.block<3, 4>(0, slot::kQuaternion) += Skew(r_i) * RotationDerivative(qv, fi, true);
+      }
+      f_c += g_c;
+      f_v += g_v;
+    }
+    // Canopy moment −ℓ × (R_cᵀ·ΣF).
+    const Mat3 lever_c = -Skew(ell) * b.R_IB.transpose();
+    Mat3x13 mc_c = lever_c * f_c, mc_v = lever_c * f_v;
+    mc_c.block<3, 4>(0, slot::kQuaternion) += -Skew(ell) * RotationDerivative(qc, total, true);
+    const double m_v = BodyMass(c.vehicle, x, d), m_c = BodyMass(c.body, x, d);
+    const Mat3& iv = d.mass[c.vehicle].inertia_inv;
+    const Mat3& ic = d.mass[c.body].inertia_inv;
+    const Mat3x13 wv_c = iv * mv_c, wv_v = iv * mv_v, wc_c = ic * mc_c, wc_v = ic * mc_v;
+    const size_t nv = bodies_[c.vehicle].state_size(), nc = bodies_[c.body].state_size();
+    for (size_t r = 0; r < 3; ++r) {
+      for (size_t col = 0; col < nc; ++col) {
+        add(ov + slot::kVelocity + r, oc + col, f_c(r, col) / m_v);
+        add(oc + slot::kVelocity + r, oc + col, -f_c(r, col) / m_c);
+        add(oc + slot::kRate + r, oc + col, wc_c(r, col));
+        if (rigid_vehicle) add(ov + slot::kRate + r, oc + col, wv_c(r, col));
+      }
+      for (size_t col = 0; col < nv; ++col) {
+        add(ov + slot::kVelocity + r, ov + col, f_v(r, col) / m_v);
+        add(oc + slot::kVelocity + r, ov + col, -f_v(r, col) / m_c);
+        add(oc + slot::kRate + r, ov + col, wc_v(r, col));
+        if (rigid_vehicle) add(ov + slot::kRate + r, ov + col, wv_v(r, col));
+      }
+    }
+  }
+  return true;
+}
+
 StateKind System::state_kind(size_t j) const {
   for (size_t i = 0; i < bodies_.size(); ++i) {
     if (j < offsets_[i] || j >= offsets_[i] + bodies_[i].state_size()) continue;

@@ -170,6 +170,16 @@ class System {
   /// (planar constraint).
   bool StiffDerivatives(double t, const double* x, const DiscreteState& d, double* xdot) const;
 
+  /// The Jacobian of StiffDerivatives, analytic, into the column-major k×k `J` (overwritten)
+  /// of the states with `compact[j] >= 0` (row and column compact[j]; the others are left out):
+  /// the kinematics of every body and the multi-body bridle legs (Huygens paper eq. 1, with
+  /// the leg law's slopes by difference). Returns false (J untouched) when the stiff part has
+  /// a term it does not cover (a two-body riser, a bridle without swivel but with swivel
+  /// damping, the planar constraint): the caller then differences StiffDerivatives.
+  /// docs/integrators.md "Jacobian".
+  bool StiffJacobian(double t, const double* x, const DiscreteState& d, const int* compact,
+                     size_t k, double* J) const;
+
   /// Evaluates body `i` at (t, x) in full (environment, aerodynamics, derived outputs).
   /// `with_euler = false` skips the Euler angles (`out->euler` is NaN) and, on a spherical
   /// planet, the latitude and longitude (NaN; the height is computed), which no force,

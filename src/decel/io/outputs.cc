@@ -136,6 +136,7 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
     j["integrator"]["newton_matrix_updates"] = r.solver.matrix_updates;
     j["integrator"]["full_jacobians"] = r.solver.full_jacobians;
     j["integrator"]["stiff_part_jacobians"] = r.solver.stiff_jacobians;
+    j["integrator"]["analytic_stiff_part_jacobians"] = r.solver.analytic_stiff_jacobians;
   }
   nlohmann::json integ = {{"method", method},
                           {"event_tolerance_s", m.integrator.event_tolerance}};

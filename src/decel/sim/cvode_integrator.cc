@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
@@ -96,7 +98,11 @@ class Cvode final : public Integrator {
   bool Start() {
     active_.clear();
     for (size_t j = 0; j < n_; ++j) {
-      if (!rhs_->Inert(j)) active_.push_back(j);
+      compact_of_[j] = -1;
+      if (!rhs_->Inert(j)) {
+        compact_of_[j] = static_cast<int>(active_.size());
+        active_.push_back(j);
+      }
     }
     const size_t k = active_.size();
     if (mem_ && k != k_) {
@@ -123,6 +129,11 @@ class Cvode final : public Integrator {
       CVodeSetMaxOrd(mem_, s_.max_order);
       CVodeSetUserData(mem_, this);
       CVodeSetNonlinConvCoef(mem_, s_.newton_coefficient);
+      if (const char* e = std::getenv("DECEL_MSBP")) CVodeSetLSetupFrequency(mem_, std::atol(e));
+      if (const char* e = std::getenv("DECEL_DGMAX")) CVodeSetDeltaGammaMaxLSetup(mem_, std::atof(e));
+      if (const char* e = std::getenv("DECEL_MAXCOR")) CVodeSetMaxNonlinIters(mem_, std::atoi(e));
+      if (const char* e = std::getenv("DECEL_FXMAX")) CVodeSetEtaFixedStepBounds(mem_, 0.0, std::atof(e));
+      if (const char* e = std::getenv("DECEL_ETAMAX")) CVodeSetEtaMax(mem_, std::atof(e));
     } else {
       // ReInit zeroes CVODE's counters: keep what was counted before it.
       counted_before_ += CountedNow();
@@ -159,6 +170,7 @@ class Cvode final : public Integrator {
     AddCvodeStats(&s);
     s.full_jacobians = full_jacobians_;
     s.stiff_jacobians = stiff_jacobians_;
+    s.analytic_stiff_jacobians = analytic_jacobians_;
     return s;
   }
 
@@ -194,16 +206,24 @@ class Cvode final : public Integrator {
     for (size_t r = 0; r < k_; ++r) full[active_[r]] = compact[r];
   }
 
-  // f, or its stiff part (Rhs::EvalStiff), on the compact state: the held inert values stay
-  // in scratch_ (no copy per call).
-  void EvalCompact(double t, const double* y, double* ydot, bool stiff = false) {
+  // Which function a quotient differences: f, its stiff part (Rhs::EvalStiff), or the rest
+  // f − f_stiff.
+  enum class Part { kFull, kStiff, kRest };
+
+  // f, its stiff part or the rest on the compact state: the held inert values stay in scratch_
+  // (no copy per call).
+  void EvalCompact(double t, const double* y, double* ydot, Part part = Part::kFull) {
     for (size_t r = 0; r < k_; ++r) scratch_[active_[r]] = y[r];
-    if (stiff) {
+    if (part == Part::kStiff) {
       rhs_->EvalStiff(t, scratch_.data(), fscratch_.data());
     } else {
       rhs_->Eval(t, scratch_.data(), fscratch_.data());
     }
     for (size_t r = 0; r < k_; ++r) ydot[r] = fscratch_[active_[r]];
+    if (part == Part::kRest) {
+      rhs_->EvalStiff(t, scratch_.data(), fscratch_.data());
+      for (size_t r = 0; r < k_; ++r) ydot[r] -= fscratch_[active_[r]];
+    }
   }
 
   // The Newton matrix M = I − γJ (formed by LinearSystem in lu_; CVODE's A_ is not used) is
@@ -301,19 +321,26 @@ class Cvode final : public Integrator {
     if (full) {
       ++self->full_jacobians_;
       self->full_step_ = steps;
-      self->Quotient(t, yd, N_VGetArrayPointer(fy), w, g1, false, jac);
       self->have_jacobian_ = true;
       *jcur = SUNTRUE;
-      if (self->split_) {
-        double* rest = self->rest_.data();
-        self->EvalCompact(t, yd, self->stiff0_.data(), true);
-        self->Quotient(t, yd, self->stiff0_.data(), w, g1, true, rest);
-        for (size_t i = 0; i < k * k; ++i) rest[i] = jac[i] - rest[i];
+      double* rest = self->rest_.data();
+      if (self->split_ && self->AnalyticStiff(t, yd, jac)) {
+        // J_rest by a quotient of f − f_stiff itself: the stiff part's own rounding (bridle
+        // lengths from positions measured from the planet's centre) cancels in each call.
+        double* g0 = self->stiff0_.data();
+        self->EvalCompact(t, yd, g0, Part::kRest);
+        self->Quotient(t, yd, g0, w, g1, Part::kRest, rest);
+        for (size_t i = 0; i < k * k; ++i) jac[i] += rest[i];
+      } else {
+        self->Quotient(t, yd, N_VGetArrayPointer(fy), w, g1, Part::kFull, jac);
+        if (self->split_) {
+          self->StiffPart(t, yd, w, g1, rest);
+          for (size_t i = 0; i < k * k; ++i) rest[i] = jac[i] - rest[i];
+        }
       }
     } else if (self->split_) {
       ++self->stiff_jacobians_;
-      self->EvalCompact(t, yd, self->stiff0_.data(), true);
-      self->Quotient(t, yd, self->stiff0_.data(), w, g1, true, jac);
+      self->StiffPart(t, yd, w, g1, jac);
       const double* rest = self->rest_.data();
       for (size_t i = 0; i < k * k; ++i) jac[i] += rest[i];
       *jcur = SUNFALSE;  // J_rest is held: a Newton failure asks for a full Jacobian
@@ -334,21 +361,35 @@ class Cvode final : public Integrator {
   // canopy (≈ 0.5 mm), so the quotient saw legs go slack and the Newton iteration kept failing
   // (Huygens multi-body to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with this one).
   // With the cap δ ≤ 15 µm for positions, still 3e4 ulps of p; other states are unchanged.
-  void Quotient(double t, double* yd, const double* g0, const double* w, double* g1, bool stiff,
+  void Quotient(double t, double* yd, const double* g0, const double* w, double* g1, Part part,
                 double* out) {
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
     const size_t k = k_;
     for (size_t j = 0; j < k; ++j) {
       double* col = out + j * k;
       const double yj = yd[j];
-      const double inc = srur * std::max(std::min(std::abs(yj), 1e3), 1.0 / w[j]);
+      const double inc = srur * std::max({std::min(std::abs(yj), 1e3), 1.0 / w[j], 1.0});
       yd[j] = yj + inc;
       const double dy = yd[j] - yj;  // the increment actually represented
-      EvalCompact(t, yd, g1, stiff);
+      EvalCompact(t, yd, g1, part);
       yd[j] = yj;
       for (size_t i = 0; i < k; ++i) col[i] = (g1[i] - g0[i]) / dy;
-      if (!stiff) ++jacobian_evaluations_;
+      if (part != Part::kStiff) ++jacobian_evaluations_;
     }
+  }
+
+  // J_stiff at (t, yd) into `out`: the Rhs's analytic one (Rhs::StiffJacobian) if it has it
+  // here, else a quotient of the stiff part.
+  void StiffPart(double t, double* yd, const double* w, double* g1, double* out) {
+    if (AnalyticStiff(t, yd, out)) return;
+    EvalCompact(t, yd, stiff0_.data(), Part::kStiff);
+    Quotient(t, yd, stiff0_.data(), w, g1, Part::kStiff, out);
+  }
+  bool AnalyticStiff(double t, const double* yd, double* out) {
+    for (size_t r = 0; r < k_; ++r) scratch_[active_[r]] = yd[r];
+    if (!rhs_->StiffJacobian(t, scratch_.data(), compact_of_.data(), k_, out)) return false;
+    ++analytic_jacobians_;
+    return true;
   }
 
   static int CompactRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -368,6 +409,7 @@ class Cvode final : public Integrator {
   std::vector<double> rest_ = std::vector<double>(n_ * n_);      // J_rest, column-major k×k
   std::vector<double> stiff0_ = std::vector<double>(n_);         // f_stiff at the Jacobian's point
   std::vector<size_t> active_;  // full-state index of each compact state
+  std::vector<int> compact_of_ = std::vector<int>(n_);  // compact index of each state, or −1
   size_t k_ = 0;                // number of active states (CVODE's vector length)
   std::vector<double> full_ = std::vector<double>(n_);      // state at the last reset
   std::vector<double> scratch_ = std::vector<double>(n_);   // full state for the Rhs
@@ -385,7 +427,8 @@ class Cvode final : public Integrator {
   bool pending_ = true;
   long counted_before_ = 0;        // CVODE's derivative calls before the last (re)start
   long jacobian_evaluations_ = 0;  // derivative calls of the Jacobian (all runs)
-  long full_jacobians_ = 0, stiff_jacobians_ = 0;  // quotients of each kind (all runs)
+  long full_jacobians_ = 0, stiff_jacobians_ = 0;  // Jacobians of each kind (all runs)
+  long analytic_jacobians_ = 0;                    // ... of the stiff part, analytic
   SolverStats stats_before_;                       // CVODE's counters before the last (re)start
   double t_ = 0.0;
 };

@@ -35,6 +35,18 @@ class Rhs {
     (void)xdot;
     return false;
   }
+  /// ∂f_stiff/∂x analytic, into the column-major k×k `jac` (overwritten), for the states with
+  /// compact[j] >= 0 (their row and column). Returns false (nothing written) if it is not
+  /// available here: the integrator then differences EvalStiff.
+  virtual bool StiffJacobian(double t, const double* x, const int* compact, size_t k,
+                             double* jac) const {
+    (void)t;
+    (void)x;
+    (void)compact;
+    (void)k;
+    (void)jac;
+    return false;
+  }
 };
 
 /// An implicit integrator's own counters over a whole run (zero for the explicit ones).
@@ -44,7 +56,8 @@ struct SolverStats {
   long error_test_failures = 0;   ///< local error test failures (step retried smaller)
   long matrix_updates = 0;        ///< Newton-matrix set-ups (each factors the matrix)
   long full_jacobians = 0;        ///< difference quotients of the whole f
-  long stiff_jacobians = 0;       ///< quotients of the stiff part only (Rhs::EvalStiff)
+  long stiff_jacobians = 0;       ///< Jacobians of the stiff part only (Rhs::EvalStiff)
+  long analytic_stiff_jacobians = 0;  ///< ... of them analytic (Rhs::StiffJacobian)
 };
 
 struct StepOutcome {

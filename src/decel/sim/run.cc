@@ -36,6 +36,10 @@ class SystemRhs final : public Rhs {
   bool EvalStiff(double t, const double* x, double* xdot) const override {
     return sys_.StiffDerivatives(t, x, d_, xdot);
   }
+  bool StiffJacobian(double t, const double* x, const int* compact, size_t k,
+                     double* jac) const override {
+    return sys_.StiffJacobian(t, x, d_, compact, k, jac);
+  }
 
  private:
   const dynamics::System& sys_;
