@@ -114,6 +114,7 @@ class Cvode final : public Integrator {
       k_ = k;
       const auto kk = static_cast<sunindextype>(k);
       y_ = N_VNew_Serial(kk, ctx_);
+      if (y_) y_->ops->nvwrmsnorm = &WrmsNorm;  // CVODE's clones of y_ take its operations
       dky_ = N_VNew_Serial(kk, ctx_);
       abstol_ = N_VNew_Serial(kk, ctx_);
       A_ = SUNDenseMatrix(kk, kk, ctx_);
@@ -262,6 +263,7 @@ class Cvode final : public Integrator {
         for (size_t c = 0; c < k; ++c) std::swap(lu_[c * k + p], lu_[c * k + piv]);
       }
       const double inv = 1.0 / lu_[p * k + p];
+      inv_diag_[p] = inv;
       for (size_t r = p + 1; r < k; ++r) lu_[p * k + r] *= inv;
       for (size_t c = p + 1; c < k; ++c) {
         const double f = lu_[c * k + p];
@@ -281,7 +283,7 @@ class Cvode final : public Integrator {
       for (size_t r = c + 1; r < k; ++r) work_[r] -= lu_[c * k + r] * w;
     }
     for (size_t c = k; c-- > 0;) {
-      work_[c] /= lu_[c * k + c];
+      work_[c] *= inv_diag_[c];  // a product, not a quotient, on this dependent chain
       const double w = work_[c];
       for (size_t r = 0; r < c; ++r) work_[r] -= lu_[c * k + r] * w;
     }
@@ -392,6 +394,24 @@ class Cvode final : public Integrator {
     return true;
   }
 
+  // CVODE's weighted RMS norm √(Σ(x_i·w_i)²/k), the serial one's result to rounding, with four
+  // partial sums (it was 9 % of the Huygens run: a few calls per Newton iteration on a
+  // 33-vector, each a chain of dependent additions).
+  static sunrealtype WrmsNorm(N_Vector x, N_Vector w) {
+    const sunindextype k = N_VGetLength_Serial(x);
+    const double* a = N_VGetArrayPointer(x);
+    const double* b = N_VGetArrayPointer(w);
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    sunindextype i = 0;
+    for (; i + 4 <= k; i += 4) {
+      const double p0 = a[i] * b[i], p1 = a[i + 1] * b[i + 1];
+      const double p2 = a[i + 2] * b[i + 2], p3 = a[i + 3] * b[i + 3];
+      s0 += p0 * p0, s1 += p1 * p1, s2 += p2 * p2, s3 += p3 * p3;
+    }
+    for (; i < k; ++i) s0 += (a[i] * b[i]) * (a[i] * b[i]);
+    return std::sqrt(((s0 + s1) + (s2 + s3)) / static_cast<double>(k));
+  }
+
   static int CompactRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     static_cast<Cvode*>(user)->EvalCompact(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
     return 0;
@@ -416,6 +436,7 @@ class Cvode final : public Integrator {
   std::vector<double> fscratch_ = std::vector<double>(n_);  // full derivative
   std::vector<double> lu_ = std::vector<double>(n_ * n_);   // factors, column-major k×k
   std::vector<size_t> pivots_ = std::vector<size_t>(n_);    // row swapped with row p
+  std::vector<double> inv_diag_ = std::vector<double>(n_);  // 1 / U(p, p)
   std::vector<double> work_ = std::vector<double>(n_);
   std::vector<double> x0_ = std::vector<double>(n_);  // start of the last step
   SUNContext ctx_ = nullptr;
