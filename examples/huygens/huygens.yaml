@@ -69,9 +69,12 @@ events:
     when: {time: 900 s}
     actions: [{release: main}, {deploy: stabiliser}]
 # CVODE BDF (implicit): the stiff bridle legs (leg axial mode of the 1.5 kg stabiliser canopy
-# ~ -1050 1/s) cap an explicit step at ~3 ms; BDF steps over them. Touchdown within 4e-8 and
-# impact speed within 4e-8 of RK4 at a fixed 1 ms, in 1/65 of DOPRI5's time, the loads within
-# 0.04 % of DOPRI5 at rtol 1e-9 (bench/README.md "session 3").
-integrator: {method: bdf, rtol: 1e-6, atol: 1e-6, max_step: 5 s}
+# ~ -1050 1/s) cap an explicit step at ~3 ms; BDF steps over them. The body rates are held to
+# 1e-5 rad/s (6e-4 deg/s; every other state to 1e-6 in SI units): tighter only resolves the
+# canopy's rocking further, looser attitudes make the leg loads wander (a 1e-5 rad tilt moves
+# the confluence point 0.1 mm, 8 N of leg force). Touchdown and impact speed within 2e-7 of
+# RK4 at a fixed 1 ms; the peak loads within 0.35 % of BDF and DOPRI5 at rtol 1e-10
+# (bench/README.md "session 4").
+integrator: {method: bdf, rtol: 1e-6, atol: 1e-6, atol_rate: 1e-5 rad/s, max_step: 5 s}
 output: {interval: 1 s}
 end_time: 10000 s                      # touchdown ends the run (flight: T0 + 8869.8 s)

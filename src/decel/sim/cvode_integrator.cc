@@ -9,8 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstddef>
 #include <limits>
 #include <stdexcept>
@@ -130,11 +128,6 @@ class Cvode final : public Integrator {
       CVodeSetMaxOrd(mem_, s_.max_order);
       CVodeSetUserData(mem_, this);
       CVodeSetNonlinConvCoef(mem_, s_.newton_coefficient);
-      if (const char* e = std::getenv("DECEL_MSBP")) CVodeSetLSetupFrequency(mem_, std::atol(e));
-      if (const char* e = std::getenv("DECEL_DGMAX")) CVodeSetDeltaGammaMaxLSetup(mem_, std::atof(e));
-      if (const char* e = std::getenv("DECEL_MAXCOR")) CVodeSetMaxNonlinIters(mem_, std::atoi(e));
-      if (const char* e = std::getenv("DECEL_FXMAX")) CVodeSetEtaFixedStepBounds(mem_, 0.0, std::atof(e));
-      if (const char* e = std::getenv("DECEL_ETAMAX")) CVodeSetEtaMax(mem_, std::atof(e));
     } else {
       // ReInit zeroes CVODE's counters: keep what was counted before it.
       counted_before_ += CountedNow();
@@ -148,8 +141,10 @@ class Cvode final : public Integrator {
       Gather(s_.atol_state.data(), N_VGetArrayPointer(abstol_));
       if (CVodeSVtolerances(mem_, s_.rtol, abstol_) != CV_SUCCESS) return false;
     }
-    // The split Jacobian (see LinearSystem) when the Rhs has a stiff part.
+    // The split Jacobian (see LinearSystem) when the Rhs has a stiff part, whose cheap update
+    // then refreshes the Newton matrix every s_.split_setup_interval steps.
     split_ = rhs_->EvalStiff(t_, scratch_.data(), fscratch_.data());
+    CVodeSetLSetupFrequency(mem_, split_ ? s_.split_setup_interval : 0);
     have_jacobian_ = false;
     pending_ = false;
     return true;

@@ -24,6 +24,12 @@ struct CvodeSettings {
   /// steps (227 k steps); 0.03 takes 168 k steps at 2/3 of the time, 0.01 143 k steps but
   /// more Newton failures (bench/README.md).
   double newton_coefficient = 0.03;
+  /// Steps between Newton-matrix updates when the Rhs has a stiff part (CVODE's default, used
+  /// otherwise, is 20). Such an update is cheap (the stiff part's Jacobian, analytic for
+  /// multi-body bridles, and an LU), and the bridle's directions turn with the bodies' spin:
+  /// on the Huygens descent every 20 steps left 13.7 k Newton failures in 147 k steps, every 5
+  /// 9.3 k in 140 k, 7 % faster (bench/README.md).
+  int split_setup_interval = 5;
 };
 
 /// True when this build has CVODE.
