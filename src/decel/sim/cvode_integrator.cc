@@ -112,7 +112,10 @@ class Cvode final : public Integrator {
       k_ = k;
       const auto kk = static_cast<sunindextype>(k);
       y_ = N_VNew_Serial(kk, ctx_);
-      if (y_) y_->ops->nvwrmsnorm = &WrmsNorm;  // CVODE's clones of y_ take its operations
+      if (y_) {  // CVODE's clones of y_ take its operations
+        y_->ops->nvwrmsnorm = &WrmsNorm;
+        y_->ops->nvlinearsum = &LinearSum;
+      }
       dky_ = N_VNew_Serial(kk, ctx_);
       abstol_ = N_VNew_Serial(kk, ctx_);
       A_ = SUNDenseMatrix(kk, kk, ctx_);
@@ -405,6 +408,16 @@ class Cvode final : public Integrator {
     }
     for (; i < k; ++i) s0 += (a[i] * b[i]) * (a[i] * b[i]);
     return std::sqrt(((s0 + s1) + (s2 + s3)) / static_cast<double>(k));
+  }
+
+  // z = a·x + b·y in one loop (the serial one dispatches on a and b to seven kernels: ≈ 8 % of
+  // the Huygens run on 33-vectors).
+  static void LinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+    const sunindextype k = N_VGetLength_Serial(x);
+    const double* xd = N_VGetArrayPointer(x);
+    const double* yd = N_VGetArrayPointer(y);
+    double* zd = N_VGetArrayPointer(z);
+    for (sunindextype i = 0; i < k; ++i) zd[i] = a * xd[i] + b * yd[i];
   }
 
   static int CompactRhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
