@@ -246,10 +246,69 @@ class Cvode final : public Integrator {
     return ls;
   }
 
-  // LU of M with partial pivoting. Returns 1 (recoverable: CVODE retries with a smaller step)
-  // for a singular matrix.
-  int Factor() {
+  // Kinematic rows. A state whose rate is another state, ẏ_r = y_c (a position and its
+  // velocity: row r of J is the unit vector e_c), has the Newton row x_r − γ·x_c = b_r. It is
+  // eliminated before the LU: x_r = b_r + γ·x_c, and every other row i takes γ·M_ir into
+  // column c and −M_ir·b_r into its right side. On the Huygens descent that takes the 9
+  // positions out: a 24×24 LU instead of 33×33 (38 % of the work), solves at about half.
+
+  // Finds the kinematic rows of the k×k `jac` and writes the reduced M = I − γJ of the other
+  // states into lu_, with the eliminated columns M_ir in kin_cols_.
+  void FormReduced(const double* jac, double gamma) {
     const size_t k = k_;
+    // Candidates: rows with a single nonzero, exactly 1, off the diagonal.
+    for (size_t r = 0; r < k; ++r) partner_[r] = -1;
+    for (size_t r = 0; r < k; ++r) {
+      long only = -1;
+      for (size_t c = 0; c < k; ++c) {
+        const double v = jac[c * k + r];
+        if (v == 0.0) continue;
+        if (only >= 0 || v != 1.0 || c == r) {
+          only = -2;
+          break;
+        }
+        only = static_cast<long>(c);
+      }
+      if (only >= 0) partner_[r] = only;
+    }
+    // A partner must stay in the reduced system.
+    for (size_t r = 0; r < k; ++r) {
+      if (partner_[r] >= 0 && partner_[static_cast<size_t>(partner_[r])] >= 0) partner_[r] = -1;
+    }
+    kr_ = 0;
+    kin_count_ = 0;
+    for (size_t r = 0; r < k; ++r) {
+      if (partner_[r] >= 0) {
+        kin_[kin_count_++] = r;
+      } else {
+        reduced_of_[r] = kr_;
+        kept_[kr_++] = r;
+      }
+    }
+    gamma_ = gamma;
+    const size_t n = kr_;
+    for (size_t cc = 0; cc < n; ++cc) {
+      const double* col = jac + kept_[cc] * k;
+      double* m = lu_.data() + cc * n;
+      for (size_t rr = 0; rr < n; ++rr) m[rr] = -gamma * col[kept_[rr]];
+      m[cc] += 1.0;
+    }
+    for (size_t e = 0; e < kin_count_; ++e) {
+      const size_t r = kin_[e];
+      const double* col = jac + r * k;  // column r of J: M_ir = −γ·J_ir for i ≠ r
+      double* kc = kin_cols_.data() + e * n;
+      double* m = lu_.data() + reduced_of_[static_cast<size_t>(partner_[r])] * n;
+      for (size_t rr = 0; rr < n; ++rr) {
+        kc[rr] = -gamma * col[kept_[rr]];
+        m[rr] += gamma * kc[rr];
+      }
+    }
+  }
+
+  // LU of the reduced M with partial pivoting. Returns 1 (recoverable: CVODE retries with a
+  // smaller step) for a singular matrix.
+  int Factor() {
+    const size_t k = kr_;
     for (size_t p = 0; p < k; ++p) {
       size_t piv = p;
       for (size_t r = p + 1; r < k; ++r) {
@@ -271,10 +330,17 @@ class Cvode final : public Integrator {
     }
     return 0;
   }
-  // x = M⁻¹ b with the factors of Factor (x and b may be the same array).
+  // x = M⁻¹ b with the factors of Factor and the kinematic rows (x and b may be the same
+  // array).
   void SolveFactored(const double* b, double* x) {
-    const size_t k = k_;
-    std::copy(b, b + k, work_.begin());
+    const size_t k = kr_;
+    for (size_t rr = 0; rr < k; ++rr) work_[rr] = b[kept_[rr]];
+    for (size_t e = 0; e < kin_count_; ++e) {
+      const double br = b[kin_[e]];
+      const double* kc = kin_cols_.data() + e * k;
+      for (size_t rr = 0; rr < k; ++rr) work_[rr] -= kc[rr] * br;
+    }
+    for (size_t e = 0; e < kin_count_; ++e) kin_rhs_[e] = b[kin_[e]];
     for (size_t p = 0; p < k; ++p) std::swap(work_[p], work_[pivots_[p]]);
     for (size_t c = 0; c < k; ++c) {
       const double w = work_[c];
@@ -285,7 +351,11 @@ class Cvode final : public Integrator {
       const double w = work_[c];
       for (size_t r = 0; r < c; ++r) work_[r] -= lu_[c * k + r] * w;
     }
-    std::copy(work_.begin(), work_.begin() + static_cast<std::ptrdiff_t>(k), x);
+    for (size_t rr = 0; rr < k; ++rr) x[kept_[rr]] = work_[rr];
+    for (size_t e = 0; e < kin_count_; ++e) {
+      const size_t r = kin_[e];
+      x[r] = kin_rhs_[e] + gamma_ * x[static_cast<size_t>(partner_[r])];
+    }
   }
 
   // CVODE's linear-system function: the Newton matrix M = I − γJ, written straight into the
@@ -347,9 +417,7 @@ class Cvode final : public Integrator {
     } else {
       *jcur = SUNFALSE;
     }
-    double* m = self->lu_.data();
-    for (size_t i = 0; i < k * k; ++i) m[i] = -gamma * jac[i];
-    for (size_t i = 0; i < k; ++i) m[i * k + i] += 1.0;
+    self->FormReduced(jac, gamma);
     return 0;
   }
 
@@ -445,6 +513,16 @@ class Cvode final : public Integrator {
   std::vector<double> lu_ = std::vector<double>(n_ * n_);   // factors, column-major k×k
   std::vector<size_t> pivots_ = std::vector<size_t>(n_);    // row swapped with row p
   std::vector<double> inv_diag_ = std::vector<double>(n_);  // 1 / U(p, p)
+  // Kinematic rows (FormReduced): each one's partner (or −1), the eliminated rows, the kept
+  // rows and each state's index among them, the columns M_ir of the eliminated rows (n×n
+  // buffer), the right sides of the eliminated rows in a solve, and the γ of the matrix.
+  std::vector<long> partner_ = std::vector<long>(n_);
+  std::vector<size_t> kin_ = std::vector<size_t>(n_), kept_ = std::vector<size_t>(n_);
+  std::vector<size_t> reduced_of_ = std::vector<size_t>(n_);
+  std::vector<double> kin_cols_ = std::vector<double>(n_ * n_);
+  std::vector<double> kin_rhs_ = std::vector<double>(n_);
+  size_t kr_ = 0, kin_count_ = 0;
+  double gamma_ = 0.0;
   std::vector<double> work_ = std::vector<double>(n_);
   std::vector<double> x0_ = std::vector<double>(n_);  // start of the last step
   SUNContext ctx_ = nullptr;
