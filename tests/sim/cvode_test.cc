@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "decel/sim/cvode_integrator.h"
 #include "decel/sim/integrator.h"
@@ -110,6 +112,87 @@ TEST(Cvode, SplitJacobianFollowsATurningStiffAxis) {
   // Counters: every step takes at least one Newton iteration.
   EXPECT_GE(a.stats.newton_iterations, a.steps);
   EXPECT_GE(b.stats.newton_iterations, b.steps);
+}
+
+
+// Two unit masses on soft springs, coupled by a stiff spring-damper, in first-order form
+// (x1, x2, u1, u2) with u = s·v. With s = 1, ẋ = u are kinematic rows, which the Newton solve
+// eliminates before its LU (docs/integrators.md "Kinematic rows"); with s = 2, ẋ = u/2 is not
+// one, and the full matrix is factored. With the absolute tolerances of u scaled by s too, the
+// two are the same integration in exact arithmetic: the elimination must change the cost only,
+// not the steps, and both solutions match DOPRI5 at 1e-12.
+class CoupledMasses final : public Rhs {
+ public:
+  explicit CoupledMasses(double scale) : s_(scale) {}
+  void Eval(double, const double* y, double* f) const override {
+    const double v1 = y[2] / s_, v2 = y[3] / s_;
+    const double tension = kStiffness * (y[0] - y[1]) + 100.0 * (v1 - v2);
+    f[0] = v1;
+    f[1] = v2;
+    f[2] = s_ * (-tension - y[0]);
+    f[3] = s_ * (tension - y[1]);
+  }
+
+ private:
+  double s_;
+};
+
+struct CoupledRun {
+  std::vector<double> x;  // positions and velocities at the end
+  long steps = 0;
+  SolverStats stats;
+};
+
+CoupledRun RunCoupled(double scale, bool bdf) {
+  const CoupledMasses f(scale);
+  std::vector<double> y = {1.0, 0.0, 0.0, 0.0}, f0(4), y1(4), f1(4);
+  std::unique_ptr<Integrator> integ;
+  if (bdf) {
+    CvodeSettings s;
+    s.rtol = 1e-8;
+    s.atol_state = {1e-10, 1e-10, 1e-10 * scale, 1e-10 * scale};
+    integ = MakeCvode(4, s);
+  } else {
+    integ = std::make_unique<Dopri5>(4, Dopri5Settings{1e-12, 1e-12});
+  }
+  double t = 0.0, h = 1e-5;
+  f.Eval(t, y.data(), f0.data());
+  integ->Reset(t, y.data());
+  CoupledRun out;
+  while (t < kEnd) {
+    const double step = bdf ? kEnd - t : std::min(h, kEnd - t);
+    const StepOutcome o = integ->Step(f, t, y.data(), f0.data(), step, y1.data(), f1.data());
+    if (o.failure) {
+      ADD_FAILURE() << o.failure;
+      break;
+    }
+    if (!bdf) h = o.h_next;
+    if (!o.accepted) continue;
+    t += bdf ? o.h_taken : step;
+    y = y1;
+    f0 = f1;
+    ++out.steps;
+  }
+  out.x = {y[0], y[1], y[2] / scale, y[3] / scale};
+  out.stats = integ->stats();
+  return out;
+}
+
+TEST(Cvode, KinematicRowEliminationChangesOnlyTheCost) {
+  if (!HaveCvode()) GTEST_SKIP() << "built without SUNDIALS";
+  const CoupledRun ref = RunCoupled(1.0, false);
+  const CoupledRun kinematic = RunCoupled(1.0, true), full = RunCoupled(2.0, true);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(kinematic.x[i], ref.x[i], 1e-6) << "state " << i;
+    EXPECT_NEAR(full.x[i], ref.x[i], 1e-6) << "state " << i;
+  }
+  // The same steps and Newton iterations (rounding aside: within 2 %).
+  EXPECT_NEAR(static_cast<double>(kinematic.steps), static_cast<double>(full.steps),
+              0.02 * static_cast<double>(full.steps));
+  EXPECT_NEAR(static_cast<double>(kinematic.stats.newton_iterations),
+              static_cast<double>(full.stats.newton_iterations),
+              0.02 * static_cast<double>(full.stats.newton_iterations));
+  EXPECT_EQ(kinematic.stats.newton_failures, full.stats.newton_failures);
 }
 
 }  // namespace
