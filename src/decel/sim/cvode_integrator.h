@@ -18,18 +18,18 @@ struct CvodeSettings {
   std::vector<double> atol_state;
   long max_internal_steps = 100000;
   int max_order = 5;
-  /// CVODE's Newton convergence coefficient (its default 0.1): the iteration stops when its
-  /// estimated error is below this fraction of the local error test's. On the Huygens
-  /// multi-body descent 0.1 leaves iteration errors that fail the error test in 5.5 % of the
-  /// steps (227 k steps); 0.03 takes 168 k steps at 2/3 of the time, 0.01 143 k steps but
-  /// more Newton failures (bench/README.md).
-  double newton_coefficient = 0.03;
+  /// CVODE's Newton convergence coefficient (its default): the iteration stops when its
+  /// estimated error is below this fraction of the local error test's. Session 3 used 0.03,
+  /// when the stiff part's quotient was inaccurate and stale matrices left iteration errors
+  /// that failed the error test; with the analytic stiff Jacobian refreshed every 3 steps the
+  /// default is faster on the Huygens descent (0.03: 0.86 s, 0.1: 0.79 s; bench/README.md).
+  double newton_coefficient = 0.1;
   /// Steps between Newton-matrix updates when the Rhs has a stiff part (CVODE's default, used
   /// otherwise, is 20). Such an update is cheap (the stiff part's Jacobian, analytic for
-  /// multi-body bridles, and an LU), and the bridle's directions turn with the bodies' spin:
-  /// on the Huygens descent every 20 steps left 13.7 k Newton failures in 147 k steps, every 5
-  /// 9.3 k in 140 k, 7 % faster (bench/README.md).
-  int split_setup_interval = 5;
+  /// multi-body bridles, and a 24×24 LU), and the bridle's directions turn with the bodies'
+  /// spin: on the Huygens descent every 20 steps left 13.7 k Newton failures in 147 k steps,
+  /// every 3 steps 1.5 k in 113 k (bench/README.md "session 4").
+  int split_setup_interval = 3;
 };
 
 /// True when this build has CVODE.
