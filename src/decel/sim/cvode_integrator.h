@@ -27,8 +27,8 @@ struct CvodeSettings {
   /// Steps between Newton-matrix updates when the Rhs has a stiff part (CVODE's default, used
   /// otherwise, is 20). Such an update is cheap (the stiff part's Jacobian, analytic for
   /// multi-body bridles, and a 24×24 LU), and the bridle's directions turn with the bodies'
-  /// spin: on the Huygens descent every 20 steps left 13.7 k Newton failures in 147 k steps,
-  /// every 3 steps 1.5 k in 113 k (bench/README.md "session 4").
+  /// spin: on the Huygens descent every 10 steps left 11.7 k Newton failures in 135 k steps,
+  /// every 5 steps 5.9 k in 122 k, every 3 steps 1.5 k in 113 k (bench/README.md "session 4").
   int split_setup_interval = 3;
 };
 
