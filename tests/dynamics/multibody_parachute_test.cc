@@ -325,8 +325,11 @@ TEST(Connector, TensionFromTheStatesIsTheSampledTension) {
       for (int k = 0; k < 3; ++k) xc[dynamics::slot::kPosition + k] += shift * sp.away[k];
       dynamics::ParachuteSample ps;
       sys.SampleParachute(0, 0.0, sp.x.data(), sp.d, &ps);
-      if (shift == 0.0) EXPECT_GT(ps.tension, 100.0) << model;  // N
-      if (shift < 0.0) EXPECT_EQ(ps.tension, 0.0) << model;
+      if (shift == 0.0) {
+        EXPECT_GT(ps.tension, 100.0) << model;  // N
+      } else {
+        EXPECT_EQ(ps.tension, 0.0) << model;
+      }
       EXPECT_EQ(sys.ConnectorTension(0, 0.0, sp.x.data(), sp.d), ps.tension) << model;
     }
   }

@@ -11,6 +11,7 @@
 
 #include "decel/sim/cvode_integrator.h"
 #include "decel/sim/integrator.h"
+#include "support/integrate.h"
 
 namespace decel::sim {
 namespace {
@@ -51,32 +52,10 @@ struct Solution {
   long steps = 0;
 };
 
-Solution Integrate(Integrator& integ, const Rhs& f, bool self_stepping, double h_fixed) {
+Solution Integrate(Integrator& integ, const Rhs& f, double h0) {
   Solution out;
-  double y[2] = {1.0, 0.0}, f0[2], y1[2], f1[2];
-  double t = 0.0;
-  f.Eval(t, y, f0);
-  integ.Reset(t, y);
-  while (t < kEnd) {
-    const double h = self_stepping ? kEnd - t : std::min(h_fixed, kEnd - t);
-    StepOutcome o = integ.Step(f, t, y, f0, h, y1, f1);
-    if (!o.accepted && !self_stepping) {
-      // DOPRI5 rejected: retry with its proposal.
-      h_fixed = o.h_next;
-      continue;
-    }
-    EXPECT_TRUE(o.accepted) << (o.failure ? o.failure : "");
-    if (!o.accepted) break;
-    t += self_stepping ? o.h_taken : h;
-    y[0] = y1[0];
-    y[1] = y1[1];
-    if (!self_stepping) {
-      f0[0] = f1[0];
-      f0[1] = f1[1];
-      h_fixed = o.h_next;
-    }
-    ++out.steps;
-  }
+  std::vector<double> y = {1.0, 0.0};
+  out.steps = test_support::IntegrateTo(integ, f, kEnd, h0, &y);
   out.y[0] = y[0];
   out.y[1] = y[1];
   out.stats = integ.stats();
@@ -88,15 +67,15 @@ TEST(Cvode, SplitJacobianFollowsATurningStiffAxis) {
   // Reference: DOPRI5 at a tight tolerance (stability-limited at h ≈ 3.3/K, ≈ 5e3 steps).
   const TurningSpring plain(false), split(true);
   Dopri5 ref_integ(2, Dopri5Settings{1e-12, 1e-12});
-  const Solution ref = Integrate(ref_integ, plain, false, 1e-5);
+  const Solution ref = Integrate(ref_integ, plain, 1e-5);
 
   CvodeSettings s;
   s.rtol = 1e-7;
   s.atol = 1e-9;
   auto held = MakeCvode(2, s);
   auto splitting = MakeCvode(2, s);
-  const Solution a = Integrate(*held, plain, true, 0.0);
-  const Solution b = Integrate(*splitting, split, true, 0.0);
+  const Solution a = Integrate(*held, plain, 0.0);
+  const Solution b = Integrate(*splitting, split, 0.0);
   // Both to their tolerance (the slow component is O(1): ≈ 1000 steps of local error ≤ 1e-7).
   for (int k = 0; k < 2; ++k) {
     EXPECT_NEAR(a.y[k], ref.y[k], 1e-6);
@@ -145,7 +124,7 @@ struct CoupledRun {
 
 CoupledRun RunCoupled(double scale, bool bdf) {
   const CoupledMasses f(scale);
-  std::vector<double> y = {1.0, 0.0, 0.0, 0.0}, f0(4), y1(4), f1(4);
+  std::vector<double> y = {1.0, 0.0, 0.0, 0.0};
   std::unique_ptr<Integrator> integ;
   if (bdf) {
     CvodeSettings s;
@@ -155,24 +134,8 @@ CoupledRun RunCoupled(double scale, bool bdf) {
   } else {
     integ = std::make_unique<Dopri5>(4, Dopri5Settings{1e-12, 1e-12});
   }
-  double t = 0.0, h = 1e-5;
-  f.Eval(t, y.data(), f0.data());
-  integ->Reset(t, y.data());
   CoupledRun out;
-  while (t < kEnd) {
-    const double step = bdf ? kEnd - t : std::min(h, kEnd - t);
-    const StepOutcome o = integ->Step(f, t, y.data(), f0.data(), step, y1.data(), f1.data());
-    if (o.failure) {
-      ADD_FAILURE() << o.failure;
-      break;
-    }
-    if (!bdf) h = o.h_next;
-    if (!o.accepted) continue;
-    t += bdf ? o.h_taken : step;
-    y = y1;
-    f0 = f1;
-    ++out.steps;
-  }
+  out.steps = test_support::IntegrateTo(*integ, f, kEnd, 1e-5, &y);
   out.x = {y[0], y[1], y[2] / scale, y[3] / scale};
   out.stats = integ->stats();
   return out;

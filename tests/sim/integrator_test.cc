@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "decel/sim/cvode_integrator.h"
+#include "support/integrate.h"
 
 namespace decel::sim {
 namespace {
@@ -150,25 +151,9 @@ TwoOscillatorRun RunTwoOscillators(bool bdf, double slow, double fast) {
     integ = std::make_unique<Dopri5>(4, s);
   }
   const TwoOscillators f;
-  double x[4] = {1.0, 0.0, 1.0, 0.0}, f0[4], x1[4], f1[4];
-  double t = 0.0, h = 1e-3;
-  f.Eval(t, x, f0);
-  integ->Reset(t, x);
+  std::vector<double> x = {1.0, 0.0, 1.0, 0.0};
   TwoOscillatorRun out;
-  while (t < kEnd) {
-    const double step = std::min(bdf ? kEnd - t : h, kEnd - t);
-    const StepOutcome o = integ->Step(f, t, x, f0, step, x1, f1);
-    if (o.failure) {
-      ADD_FAILURE() << o.failure;
-      break;
-    }
-    if (!bdf) h = o.h_next;
-    if (!o.accepted) continue;
-    t += bdf ? o.h_taken : step;
-    std::copy(x1, x1 + 4, x);
-    std::copy(f1, f1 + 4, f0);
-    ++out.steps;
-  }
+  out.steps = test_support::IntegrateTo(*integ, f, kEnd, 1e-3, &x);
   out.slow_error = std::abs(x[0] - std::cos(kEnd));
   out.fast_error = std::abs(x[2] - std::cos(TwoOscillators::kFast * kEnd));
   return out;

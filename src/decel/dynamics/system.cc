@@ -110,6 +110,40 @@ struct BridleLoads {
   Vec3 moment_on_vehicle_B = Vec3::Zero();  ///< about the vehicle CG, vehicle axes [N·m]
 };
 
+// A bridle's confluence point, at `line_length` along the canopy's x axis, and its velocity.
+struct Confluence {
+  Vec3 p_I = Vec3::Zero();  ///< [m]
+  Vec3 v_I = Vec3::Zero();  ///< [m/s]
+};
+Confluence ConfluenceOf(const decelerator::Parachute& c, const Motion& b) {
+  const Vec3 r_conf_C(c.line_length, 0.0, 0.0);
+  return {b.p_I + b.R_IB * r_conf_C, b.v_I + b.R_IB * b.w_IB_B.cross(r_conf_C)};
+}
+
+// Leg i of a bridle: from its point on the vehicle to the confluence point `cf`.
+struct Leg {
+  Vec3 dl = Vec3::Zero();  ///< vehicle point → confluence point [m]
+  Vec3 u = Vec3::Zero();   ///< its direction (zero at zero length)
+  Vec3 w = Vec3::Zero();   ///< velocity of the confluence point relative to the vehicle point
+  double len = 0.0;        ///< [m]
+  double e = 0.0;          ///< elongation beyond the rest length [m]
+  double e_rate = 0.0;     ///< [m/s]
+};
+Leg LegOf(const decelerator::Parachute& c, size_t i, bool rigid_vehicle, const Motion& v,
+          const Confluence& cf) {
+  const Vec3& r_i = c.legs[i].vehicle_point_B;
+  const Vec3 p_i = v.p_I + (rigid_vehicle ? Vec3(v.R_IB * r_i) : Vec3::Zero());
+  const Vec3 v_i = v.v_I + (rigid_vehicle ? Vec3(v.R_IB * v.w_IB_B.cross(r_i)) : Vec3::Zero());
+  Leg l;
+  l.dl = cf.p_I - p_i;
+  l.len = l.dl.norm();
+  l.u = l.len > 0.0 ? Vec3(l.dl / l.len) : Vec3::Zero();
+  l.w = cf.v_I - v_i;
+  l.e = l.len - c.legs[i].rest_length;
+  l.e_rate = l.u.dot(l.w);
+  return l;
+}
+
 // The multi-body bridle's loads (Huygens paper §III.A, eq. 1): tension-only legs from the
 // vehicle's points to the canopy's confluence point, at `line_length` along the canopy's x
 // axis, and the swivel's damping, from the two bodies' kinematics alone (System::
@@ -118,19 +152,15 @@ BridleLoads EvaluateBridle(const decelerator::Parachute& c, bool rigid_vehicle, 
                            const Motion& b, ParachuteSample* o) {
   BridleLoads r;
   const Vec3 r_conf_C(c.line_length, 0.0, 0.0);
-  const Vec3 confluence_I = b.p_I + b.R_IB * r_conf_C;
-  const Vec3 v_conf = b.v_I + b.R_IB * b.w_IB_B.cross(r_conf_C);
+  const Confluence cf = ConfluenceOf(c, b);
   Vec3 on_conf = Vec3::Zero();
   double e_sum = 0.0, tension = 0.0;
   for (size_t i = 0; i < c.legs.size(); ++i) {
     const Vec3& r_i = c.legs[i].vehicle_point_B;
-    const Vec3 p_i = v.p_I + (rigid_vehicle ? Vec3(v.R_IB * r_i) : Vec3::Zero());
-    const Vec3 v_i = v.v_I + (rigid_vehicle ? Vec3(v.R_IB * v.w_IB_B.cross(r_i)) : Vec3::Zero());
-    const Vec3 dl = confluence_I - p_i;
-    const double len = dl.norm();
-    const Vec3 u = len > 0.0 ? Vec3(dl / len) : Vec3::Zero();
-    const double e = len - c.legs[i].rest_length;
-    const double f = c.leg_law.Force(e, u.dot(v_conf - v_i), e);
+    const Leg leg = LegOf(c, i, rigid_vehicle, v, cf);
+    const Vec3& u = leg.u;
+    const double e = leg.e;
+    const double f = c.leg_law.Force(e, leg.e_rate, e);
     if (o) {
       o->leg_force[i] = f;
       o->leg_slack[i] = !(f > 0.0);
@@ -153,7 +183,7 @@ BridleLoads EvaluateBridle(const decelerator::Parachute& c, bool rigid_vehicle, 
   }
   if (o) {
     o->leg_count = c.legs.size();
-    o->confluence_I = confluence_I;
+    o->confluence_I = cf.p_I;
     o->tension = tension;
     o->elongation = c.legs.empty() ? 0.0 : e_sum / static_cast<double>(c.legs.size());
   }
@@ -819,8 +849,7 @@ bool System::StiffJacobian(double t, const double* x, const DiscreteState& d, co
     const double* qv = x + ov + slot::kQuaternion;
     const double* qc = x + oc + slot::kQuaternion;
     const Vec3 ell(c.line_length, 0.0, 0.0);
-    const Vec3 conf = b.p_I + b.R_IB * ell;
-    const Vec3 v_conf = b.v_I + b.R_IB * b.w_IB_B.cross(ell);
+    const Confluence cf = ConfluenceOf(c, b);
     const Mat34 d_conf_q = RotationDerivative(qc, ell, false);
     const Mat34 d_vconf_q = RotationDerivative(qc, b.w_IB_B.cross(ell), false);
     const Mat3 d_vconf_w = -b.R_IB * Skew(ell);
@@ -830,14 +859,11 @@ bool System::StiffJacobian(double t, const double* x, const DiscreteState& d, co
     Vec3 total = Vec3::Zero();
     for (size_t i = 0; i < c.legs.size(); ++i) {
       const Vec3& r_i = c.legs[i].vehicle_point_B;
-      const Vec3 p_i = v.p_I + (rigid_vehicle ? Vec3(v.R_IB * r_i) : Vec3::Zero());
-      const Vec3 v_i = v.v_I + (rigid_vehicle ? Vec3(v.R_IB * v.w_IB_B.cross(r_i)) : Vec3::Zero());
-      const Vec3 dl = conf - p_i;
-      const double len = dl.norm();
-      if (!(len > 0.0)) continue;
-      const Vec3 u = dl / len;
-      const Vec3 wr = v_conf - v_i;
-      const double e = len - c.legs[i].rest_length, e_rate = u.dot(wr);
+      const Leg leg = LegOf(c, i, rigid_vehicle, v, cf);
+      if (!(leg.len > 0.0)) continue;
+      const Vec3& u = leg.u;
+      const Vec3& wr = leg.w;
+      const double len = leg.len, e = leg.e, e_rate = leg.e_rate;
       const double f = c.leg_law.Force(e, e_rate, e);
       // The law's slopes by forward difference (one-sided at slack, as a quotient is).
       const double de = 1e-9 * std::max(1.0, std::abs(e));

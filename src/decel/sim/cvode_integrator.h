@@ -15,7 +15,7 @@ struct CvodeSettings {
   double rtol = 1e-8;
   double atol = 1e-8;
   /// Absolute tolerance of each state (size n), replacing `atol` when not empty.
-  std::vector<double> atol_state;
+  std::vector<double> atol_state = {};
   long max_internal_steps = 100000;
   int max_order = 5;
   /// CVODE's Newton convergence coefficient (its default): the iteration stops when its

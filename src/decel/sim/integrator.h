@@ -124,7 +124,7 @@ struct Dopri5Settings {
   double rtol = 1e-9;
   double atol = 1e-9;
   /// Absolute tolerance of each state (size n), replacing `atol` when not empty.
-  std::vector<double> atol_state;
+  std::vector<double> atol_state = {};
   double safety = 0.9;
   double fac_min = 0.2;
   double fac_max = 5.0;
