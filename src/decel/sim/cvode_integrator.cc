@@ -225,8 +225,9 @@ class Cvode final : public Integrator {
     }
   }
 
-  // The Newton matrix M = I − γJ (formed by LinearSystem in lu_; CVODE's A_ is not used) is
-  // solved by Decel's own dense LU with partial pivoting; buffers are sized at construction.
+  // The Newton matrix M = I − γJ (formed by LinearSystem in lu_, its kinematic rows eliminated;
+  // CVODE's A_ is not used) is solved by Decel's own dense LU with partial pivoting; buffers
+  // are sized at construction.
   SUNLinearSolver MakeLinearSolver() {
     SUNLinearSolver ls = SUNLinSolNewEmpty(ctx_);
     if (!ls) return nullptr;
@@ -359,15 +360,16 @@ class Cvode final : public Integrator {
   }
 
   // CVODE's linear-system function: the Newton matrix M = I − γJ, written straight into the
-  // LU buffer (CVODE's own path copies and scales a saved dense Jacobian at every update,
-  // ≈ 24 % of the Huygens run). J is Decel's forward-difference quotient (Quotient), held
-  // between updates. When the Rhs has a stiff part (Rhs::EvalStiff: connectors and kinematics,
-  // cheap) J is split, J = J_rest + J_stiff: a full quotient (below) also stores
-  // J_rest = J − J_stiff, and every other update re-differences only J_stiff. What a spinning
-  // body turns with it — the bridle legs' directions and lever arms, in body axes — is then
-  // never stale, and the rest (aerodynamics, gravity, gyroscopic terms) changes slowly. Under the
-  // Huygens stabiliser the canopy spins at ≈ 43 deg/s: with a held J, Newton failed every ≈ 0.4 s
-  // and left errors that failed the error test (docs/integrators.md).
+  // LU buffer without its kinematic rows (FormReduced; CVODE's own path copies and scales a
+  // saved dense Jacobian at every update, ≈ 24 % of the Huygens run). J is held between
+  // updates. Without a stiff part it is Decel's forward-difference quotient (Quotient). With
+  // one (Rhs::EvalStiff: connectors and kinematics, cheap) J is split, J = J_rest + J_stiff:
+  // a full update stores J_rest — a quotient of f − f_stiff when J_stiff is analytic
+  // (Rhs::StiffJacobian), else J − J_stiff — and every other update re-computes only J_stiff.
+  // What a spinning body turns with it — the bridle legs' directions and lever arms, in body
+  // axes — is then never stale, and the rest (aerodynamics, gravity, gyroscopic terms) changes
+  // slowly. Under the Huygens stabiliser the canopy spins at ≈ 43 deg/s: with a held J, Newton
+  // failed every ≈ 0.4 s and left errors that failed the error test (docs/integrators.md).
   static int LinearSystem(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix, sunbooleantype jok,
                           sunbooleantype* jcur, sunrealtype gamma, void* user, N_Vector tmp1,
                           N_Vector tmp2, N_Vector) {
@@ -421,14 +423,16 @@ class Cvode final : public Integrator {
     return 0;
   }
 
-  // Forward-difference Jacobian of g = f, or of its stiff part if `stiff`, at (t, y),
-  // g(t, y) = g0, into the column-major k×k `out`. CVODE's increment with one change: the
-  // magnitude |y_j| in δ_j = √ε·max(|y_j|, 1/w_j) (w the error weight) is capped at
-  // 1e3 (SI units). Positions are measured from the planet's centre: on Titan |p| ≈ 2.6e6 m
-  // gives CVODE's δ ≈ 4 cm, more than the static stretch of a bridle leg under a Huygens
-  // canopy (≈ 0.5 mm), so the quotient saw legs go slack and the Newton iteration kept failing
-  // (Huygens multi-body to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with this one).
-  // With the cap δ ≤ 15 µm for positions, still 3e4 ulps of p; other states are unchanged.
+  // Forward-difference Jacobian of g = f, its stiff part or the rest (`part`) at (t, y),
+  // g(t, y) = g0, into the column-major k×k `out`. CVODE's increment with two changes,
+  // δ_j = √ε·max(min(|y_j|, 1e3), 1/w_j, 1) in SI units (w the error weight):
+  // - |y_j| is capped at 1e3. Positions are measured from the planet's centre: on Titan
+  //   |p| ≈ 2.6e6 m gives CVODE's δ ≈ 4 cm, more than the static stretch of a bridle leg under a
+  //   Huygens canopy (≈ 0.5 mm), so the quotient saw legs go slack and the Newton iteration
+  //   kept failing (to T0 + 1100 s: 120 k steps with CVODE's quotient, 59 k with the cap);
+  // - δ_j ≥ √ε. CVODE's floor 1/w_j ≈ atol perturbed a quaternion component or a rate near
+  //   zero by 1e-11 or less, which moves a confluence point 8 m away by less than the rounding
+  //   of its planet-centred position (4.7e-10 m): those columns were off by 2–3× (session 4).
   void Quotient(double t, double* yd, const double* g0, const double* w, double* g1, Part part,
                 double* out) {
     const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
