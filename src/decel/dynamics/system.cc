@@ -904,21 +904,25 @@ bool System::StiffJacobian(double t, const double* x, const DiscreteState& d, co
     const Mat3& iv = d.mass[c.vehicle].inertia_inv;
     const Mat3& ic = d.mass[c.body].inertia_inv;
     const Mat3x13 wv_c = iv * mv_c, wv_v = iv * mv_v, wc_c = ic * mc_c, wc_v = ic * mc_v;
+    // Into J: the rows of both bodies' velocities and rates, the columns of their states.
     const size_t nv = bodies_[c.vehicle].state_size(), nc = bodies_[c.body].state_size();
-    for (size_t r = 0; r < 3; ++r) {
-      for (size_t col = 0; col < nc; ++col) {
-        add(ov + slot::kVelocity + r, oc + col, f_c(r, col) / m_v);
-        add(oc + slot::kVelocity + r, oc + col, -f_c(r, col) / m_c);
-        add(oc + slot::kRate + r, oc + col, wc_c(r, col));
-        if (rigid_vehicle) add(ov + slot::kRate + r, oc + col, wv_c(r, col));
+    auto write = [&](size_t col_full, size_t col, const Mat3x13& fv, const Mat3x13& wc,
+                     const Mat3x13& wv) {
+      const int cc = compact[col_full];
+      if (cc < 0) return;
+      double* jc = J + static_cast<size_t>(cc) * k;
+      for (size_t r = 0; r < 3; ++r) {
+        const int rows[4] = {compact[ov + slot::kVelocity + r], compact[oc + slot::kVelocity + r],
+                             compact[oc + slot::kRate + r],
+                             rigid_vehicle ? compact[ov + slot::kRate + r] : -1};
+        const double values[4] = {fv(r, col) / m_v, -fv(r, col) / m_c, wc(r, col), wv(r, col)};
+        for (int e = 0; e < 4; ++e) {
+          if (rows[e] >= 0) jc[rows[e]] += values[e];
+        }
       }
-      for (size_t col = 0; col < nv; ++col) {
-        add(ov + slot::kVelocity + r, ov + col, f_v(r, col) / m_v);
-        add(oc + slot::kVelocity + r, ov + col, -f_v(r, col) / m_c);
-        add(oc + slot::kRate + r, ov + col, wc_v(r, col));
-        if (rigid_vehicle) add(ov + slot::kRate + r, ov + col, wv_v(r, col));
-      }
-    }
+    };
+    for (size_t col = 0; col < nc; ++col) write(oc + col, col, f_c, wc_c, wv_c);
+    for (size_t col = 0; col < nv; ++col) write(ov + col, col, f_v, wc_v, wv_v);
   }
   return true;
 }
