@@ -1,7 +1,7 @@
 # Dragonfly scenario CBE primary (cbe_primary.yaml) with both parachutes as multi-body canopies
 # on triple bridles (parachutes/*_multibody.yaml) instead of the simple model. CVODE BDF: the
-# bridle legs are stiff (DOPRI5 needed 4.9 million steps, 41 s); BDF takes ≈ 0.9 s, its loads
-# within 0.02 % of BDF at rtol 1e-8 (docs/dragonfly.md "Multi-body parachutes").
+# bridle legs are stiff (DOPRI5 needed 4.9 million steps, 41 s); BDF takes ≈ 0.6 s, its loads
+# within 0.05 % of BDF at rtol 1e-8 (docs/dragonfly.md "Multi-body parachutes").
 include: cbe_primary.yaml
 name: cbe_primary_multibody
 parachutes:
