@@ -400,7 +400,8 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
   // Events: user events, then the implicit ground impacts.
   auto ev_readers = top.MapList("events");
   std::vector<std::string> after_names;
-  std::vector<double> after_delays;  // per user event: the after_event delay, NaN if none
+  // Per user event: its top-level when.after_event trigger, bound below (null if none).
+  std::vector<std::shared_ptr<events::TimeSinceEventTrigger>> after_triggers;
   for (const auto& er : ev_readers) {
     if (!er.valid()) continue;
     events::EventDefinition ev;
@@ -418,13 +419,13 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
     const size_t body = ResolveBody(er, sys, "body");
     const TriggerContext tctx{&sys, body, &despin_names, &event_refs, model->events.size()};
     int found = ParseTriggerKeys(w, tctx, &ev.trigger);
-    double delay = std::numeric_limits<double>::quiet_NaN();
+    std::shared_ptr<events::TimeSinceEventTrigger> after_trigger;
     if (w.Has("after_event")) {
       ++found;
-      after_names.push_back(w.String("after_event"));
-      delay = w.Quantity("delay", dim::kTime, 0.0, MapReader::NonNegative());
-      // Resolved below once all names are known (this placeholder names no event yet).
-      ev.trigger = std::make_shared<events::TimeSinceEventTrigger>(0, after_names.back(), delay);
+      // Bound below once all names are known; the event is armed when that one fires.
+      after_trigger = ParseAfterEvent(w);
+      after_names.push_back(after_trigger->event_name());
+      ev.trigger = after_trigger;
       ev.armed_after = -2 - static_cast<int>(after_names.size() - 1);
     }
     if (w.valid() && found != 1) {
@@ -445,7 +446,7 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
       AddError(diag, *acts, "expected a list of actions");
     }
     model->events.push_back(std::move(ev));
-    after_delays.push_back(delay);
+    after_triggers.push_back(std::move(after_trigger));
   }
   // The events each parachute brings: line stretch, stall, full open and disreef per stage.
   for (size_t p = 0; p < sys.parachutes().size(); ++p) {
@@ -475,35 +476,29 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
     }
   }
   // Resolve event references by name.
+  std::vector<std::string> names;
+  for (const auto& e : model->events) names.push_back(e.name);
   for (size_t i = 0; i < model->events.size(); ++i) {
     auto& ev = model->events[i];
     if (ev.armed_after > -2) continue;
     const std::string& target = after_names[static_cast<size_t>(-2 - ev.armed_after)];
-    int idx = -1;
-    for (size_t j = 0; j < model->events.size(); ++j) {
-      if (model->events[j].name == target) idx = static_cast<int>(j);
-    }
+    const int idx = FindEvent(names, target);
     if (idx < 0 || idx == static_cast<int>(i)) {
       ev_readers[i].Error("when", fmt::format("no other event named '{}'", target));
       ev.armed_after = -1;
       continue;
     }
-    if (std::isfinite(after_delays[i])) {
-      ev.trigger = std::make_shared<events::TimeSinceEventTrigger>(static_cast<size_t>(idx),
-                                                                   target, after_delays[i]);
+    if (i < after_triggers.size() && after_triggers[i]) {
+      after_triggers[i]->set_event(static_cast<size_t>(idx));
     }
     ev.armed_after = idx;
   }
   {
-    std::vector<std::string> names;
-    for (const auto& e : model->events) names.push_back(e.name);
     ResolveEventReferences(event_refs, names);
     for (size_t k = 0; k < despin.size(); ++k) {
       events::DespinSettings st = despin[k].settings;
       if (!despin[k].after.empty()) {
-        for (size_t j = 0; j < names.size(); ++j) {
-          if (names[j] == despin[k].after) st.enable_event = static_cast<int>(j);
-        }
+        st.enable_event = FindEvent(names, despin[k].after);
         if (st.enable_event < 0) {
           despin[k].reader.Error("after", fmt::format("no event named '{}'", despin[k].after));
         }

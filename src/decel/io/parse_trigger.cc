@@ -55,9 +55,7 @@ std::shared_ptr<const events::Trigger> ParseCondition(const MapReader& c,
   int found = ParseTriggerKeys(c, ctx, &t);
   if (c.Has("after_event")) {
     ++found;
-    const std::string name = c.String("after_event");
-    const double delay = c.Quantity("delay", dim::kTime, 0.0, MapReader::NonNegative());
-    auto ref = std::make_shared<events::TimeSinceEventTrigger>(0, name, delay);
+    auto ref = ParseAfterEvent(c);
     if (ctx.refs) ctx.refs->push_back(EventReference{ref, c, ctx.owner});
     t = ref;
   }
@@ -71,6 +69,17 @@ std::shared_ptr<const events::Trigger> ParseCondition(const MapReader& c,
 }
 
 }  // namespace
+
+std::shared_ptr<events::TimeSinceEventTrigger> ParseAfterEvent(const MapReader& c) {
+  const std::string name = c.String("after_event");
+  const double delay = c.Quantity("delay", dim::kTime, 0.0, MapReader::NonNegative());
+  return std::make_shared<events::TimeSinceEventTrigger>(0, name, delay);
+}
+
+int FindEvent(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
 
 std::string TriggerKeyList() {
   std::string s;
@@ -157,13 +166,12 @@ void ResolveEventReferences(const std::vector<EventReference>& refs,
                             const std::vector<std::string>& names) {
   for (const auto& r : refs) {
     const std::string& target = r.trigger->event_name();
-    const size_t idx =
-        static_cast<size_t>(std::find(names.begin(), names.end(), target) - names.begin());
-    if (idx == names.size() || idx == r.owner) {
+    const int idx = FindEvent(names, target);
+    if (idx < 0 || static_cast<size_t>(idx) == r.owner) {
       r.reader.Error("after_event", fmt::format("no other event named '{}'", target));
       continue;
     }
-    r.trigger->set_event(idx);
+    r.trigger->set_event(static_cast<size_t>(idx));
   }
 }
 

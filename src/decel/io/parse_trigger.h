@@ -37,6 +37,13 @@ struct TriggerContext {
 int ParseTriggerKeys(const MapReader& w, const TriggerContext& ctx,
                      std::shared_ptr<const events::Trigger>* out);
 
+/// `after_event: NAME` and its `delay:` (a time, default 0 s) of `c`: the trigger, bound to no
+/// event yet (set_event once every event is known).
+std::shared_ptr<events::TimeSinceEventTrigger> ParseAfterEvent(const MapReader& c);
+
+/// Index of the event called `name` in `names` (event names are unique), or -1.
+int FindEvent(const std::vector<std::string>& names, const std::string& name);
+
 /// The names of every trigger key, for the "expected exactly one trigger" message.
 std::string TriggerKeyList();
 
