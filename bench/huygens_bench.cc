@@ -59,8 +59,8 @@ struct UnderStabiliser {
 const UnderStabiliser& AtT0Plus1000() {
   static const UnderStabiliser u = [] {
     UnderStabiliser o;
-    o.deck = std::make_unique<decel::io::CompiledDeck>(decel::io::LoadDeck(
-        std::string(DECEL_SOURCE_DIR) + "/examples/huygens/huygens.yaml"));
+    o.deck = std::make_unique<decel::io::CompiledDeck>(
+        decel::io::LoadDeck(std::string(DECEL_SOURCE_DIR) + "/examples/huygens/huygens.yaml"));
     decel::sim::Model m = *o.deck->model;
     m.end_time = 1000.0;
     o.r = decel::sim::Run(m, nullptr);
@@ -79,9 +79,8 @@ void BM_HuygensStiffJacobianAnalytic(benchmark::State& state) {
   const auto& sys = u.deck->model->system;
   std::vector<double> jac(u.k * u.k);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        sys.StiffJacobian(u.r.time, u.r.state.data(), u.r.discrete, u.compact.data(), u.k,
-                          jac.data()));
+    benchmark::DoNotOptimize(sys.StiffJacobian(u.r.time, u.r.state.data(), u.r.discrete,
+                                               u.compact.data(), u.k, jac.data()));
     benchmark::ClobberMemory();
   }
   state.counters["states"] = static_cast<double>(u.k);

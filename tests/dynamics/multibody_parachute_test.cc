@@ -267,9 +267,9 @@ TEST(MultiBody, StiffJacobianIsTheDerivativeOfTheStiffPart) {
   double* xp = x.data() + sys.offset(sp.pay);
   double* xc = x.data() + sys.offset(sp.can);
   for (int k = 0; k < 3; ++k) {
-    xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);           // rad/s
-    xc[dynamics::slot::kRate + k] = -0.3 + 0.25 * k;         // rad/s
-    xc[dynamics::slot::kVelocity + k] += 0.4 * sp.away[k];   // m/s: legs lengthening
+    xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);          // rad/s
+    xc[dynamics::slot::kRate + k] = -0.3 + 0.25 * k;        // rad/s
+    xc[dynamics::slot::kVelocity + k] += 0.4 * sp.away[k];  // m/s: legs lengthening
   }
   // Tilt both bodies a little (≈ 0.2 and 0.1 degrees: the confluence point moves ≈ 1 cm) with
   // the legs stretched 3 cm, and keep the quaternions unit.
@@ -308,7 +308,7 @@ TEST(MultiBody, StiffJacobianIsTheDerivativeOfTheStiffPart) {
   }
   StretchedPair two = MakeStretched("two_body");
   EXPECT_FALSE(two.deck.model->system.StiffJacobian(0.0, two.x.data(), two.d, compact.data(),
-                                                     two.x.size(), jac.data()));
+                                                    two.x.size(), jac.data()));
 }
 
 // The load tracking's tension (System::ConnectorTension, from the two bodies' states alone) is
@@ -319,7 +319,7 @@ TEST(Connector, TensionFromTheStatesIsTheSampledTension) {
     const dynamics::System& sys = sp.deck.model->system;
     double* xp = sp.x.data() + sys.offset(sp.pay);
     double* xc = sp.x.data() + sys.offset(sp.can);
-    for (int k = 0; k < 3; ++k) xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);  // rad/s
+    for (int k = 0; k < 3; ++k) xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);          // rad/s
     for (int k = 0; k < 3; ++k) xc[dynamics::slot::kVelocity + k] += 0.5 * sp.away[k];  // m/s
     for (const double shift : {0.0, -0.05}) {  // m along `away`: taut, then slack
       for (int k = 0; k < 3; ++k) xc[dynamics::slot::kPosition + k] += shift * sp.away[k];

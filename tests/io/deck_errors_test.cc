@@ -2,8 +2,8 @@
 // them at once, and no model.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
@@ -162,7 +162,6 @@ TEST(DeckErrors, IncludeCycleIsAnError) {
   EXPECT_NE(e.find("include cycle"), std::string::npos) << e;
 }
 
-
 // Absolute tolerances by kind of state carry their units (SI inside), a wrong one is an
 // error at its key, and the state layout tells each state's kind.
 TEST(DeckErrors, AbsoluteToleranceByKind) {
@@ -178,8 +177,8 @@ TEST(DeckErrors, AbsoluteToleranceByKind) {
   ASSERT_EQ(sys.state_size(), 6u);  // a point mass: position, velocity
   EXPECT_EQ(sys.state_kind(2), dynamics::StateKind::kPosition);
   EXPECT_EQ(sys.state_kind(3), dynamics::StateKind::kVelocity);
-  const std::string e = Errors(Replace(kGood, "end_time: 10 s",
-                                       "end_time: 10 s\nintegrator: {atol_rate: 1e-5 m/s}"));
+  const std::string e =
+      Errors(Replace(kGood, "end_time: 10 s", "end_time: 10 s\nintegrator: {atol_rate: 1e-5 m/s}"));
   EXPECT_NE(e.find("test.yaml:12:25: error: integrator.atol_rate: incompatible unit 'm/s'"),
             std::string::npos)
       << e;

@@ -93,7 +93,6 @@ TEST(Cvode, SplitJacobianFollowsATurningStiffAxis) {
   EXPECT_GE(b.stats.newton_iterations, b.steps);
 }
 
-
 // Two unit masses on soft springs, coupled by a stiff spring-damper, in first-order form
 // (x1, x2, u1, u2) with u = s·v. With s = 1, ẋ = u are kinematic rows, which the Newton solve
 // eliminates before its LU (docs/integrators.md "Kinematic rows"); with s = 2, ẋ = u/2 is not

@@ -114,7 +114,6 @@ TEST(Dopri5, FifthOrderOnFixedSteps) {
   EXPECT_NEAR(std::log2(err(0.1) / err(0.05)), 5.0, 0.3);
 }
 
-
 // Two independent oscillators, a slow one (states 0, 1: ω = 1) and a fast one (states 2, 3:
 // ω = 10), both started at x = 1, v = 0: x = cos ωt.
 class TwoOscillators final : public Rhs {

@@ -821,10 +821,8 @@ bool System::StiffJacobian(double t, const double* x, const DiscreteState& d, co
                                 {w[0], 0.0, w[2], -w[1]},
                                 {w[1], -w[2], 0.0, w[0]},
                                 {w[2], w[1], -w[0], 0.0}};
-    const double dq_dw[4][3] = {{-q[1], -q[2], -q[3]},
-                                {q[0], -q[3], q[2]},
-                                {q[3], q[0], -q[1]},
-                                {-q[2], q[1], q[0]}};
+    const double dq_dw[4][3] = {
+        {-q[1], -q[2], -q[3]}, {q[0], -q[3], q[2]}, {q[3], q[0], -q[1]}, {-q[2], q[1], q[0]}};
     for (size_t r = 0; r < 4; ++r) {
       for (size_t c = 0; c < 4; ++c) {
         add(o + slot::kQuaternion + r, o + slot::kQuaternion + c, 0.5 * dq_dq[r][c]);
@@ -939,8 +937,7 @@ StateKind System::state_kind(size_t j) const {
   return StateKind::kPosition;  // the parachutes' lengths
 }
 
-double System::ConnectorTension(size_t p, double t, const double* x,
-                                const DiscreteState& d) const {
+double System::ConnectorTension(size_t p, double t, const double* x, const DiscreteState& d) const {
   const decelerator::Parachute& c = parachutes_[p];
   if (d.chutes[p].phase == decelerator::ParachutePhase::kInflating &&
       c.model != decelerator::ParachuteModel::kSimple) {

@@ -107,7 +107,8 @@ class Runner {
   static std::vector<double> AtolByState(const Model& m) {
     const IntegratorSettings& s = m.integrator;
     const double by_kind[] = {s.atol_position, s.atol_velocity, s.atol_attitude, s.atol_rate};
-    if (std::none_of(std::begin(by_kind), std::end(by_kind), [](double a) { return !std::isnan(a); })) {
+    if (std::none_of(std::begin(by_kind), std::end(by_kind),
+                     [](double a) { return !std::isnan(a); })) {
       return {};
     }
     std::vector<double> atol(m.system.state_size(), s.atol);
@@ -201,9 +202,7 @@ class Runner {
     double last_end = 0.0;
   };
 
-  double Tension(size_t p, double t, const double* x) {
-    return sys_.ConnectorTension(p, t, x, d_);
-  }
+  double Tension(size_t p, double t, const double* x) { return sys_.ConnectorTension(p, t, x, d_); }
 
   double TensionAt(size_t p, double t0, double h, double th) {
     integ_->DenseAt(t0 + th * h, xd_.data());
