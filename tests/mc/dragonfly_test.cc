@@ -117,6 +117,29 @@ TEST(Dragonfly, MultiBodyParachutesAgreeWithTheSimpleModel) {
   EXPECT_GE(h.at(rr, "vehicle.altitude_m"), 800.0 - 1e-3);
 }
 
+// The multi-body overlay (multibody.yaml) gives every scenario the same multi-body canopies
+// on CVODE BDF, and changes nothing else: the events and the vehicle are the scenario's own.
+TEST(Dragonfly, MultiBodyOverlayKeepsEachScenario) {
+  for (const std::string s : {"cbe_primary", "cbe_backup", "mpv_primary", "mpv_backup"}) {
+    const auto simple = io::LoadDeck(kDir + s + ".yaml");
+    const auto multi = io::LoadDeck(kDir + s + "_multibody.yaml");
+    EXPECT_EQ(multi.model->integrator.method, sim::Method::kBdf) << s;
+    const auto& chutes = multi.model->system.parachutes();
+    ASSERT_EQ(chutes.size(), 2u) << s;
+    for (const auto& c : chutes) {
+      EXPECT_EQ(c.model, decelerator::ParachuteModel::kMultiBody) << s << " " << c.name;
+    }
+    ASSERT_EQ(multi.model->events.size(), simple.model->events.size()) << s;
+    for (size_t i = 0; i < simple.model->events.size(); ++i) {
+      EXPECT_EQ(multi.model->events[i].trigger->Describe(),
+                simple.model->events[i].trigger->Describe())
+          << s << " event " << i;
+    }
+    EXPECT_EQ(multi.model->system.body(0).name, simple.model->system.body(0).name) << s;
+    EXPECT_EQ(multi.model->initial_state[3], simple.model->initial_state[3]) << s;  // v_x
+  }
+}
+
 TEST(Dragonfly, PeakEntryLoadMatchesAllenEggers) {
   // Allen–Eggers (PHYSICS.md §8): a_max = V_E² sin γ / (2 e H) at V = V_E/√e. Here V_E =
   // 7000 m/s at 1270 km, γ_E = −50°. Titan's atmosphere is not exponential, so H is the local
