@@ -145,6 +145,23 @@ StretchedPair MakeStretched(const std::string& model) {
   return o;
 }
 
+// f, its stiff part (System::StiffDerivatives) and the parachute's sample at the pair's state.
+struct StiffEvaluation {
+  std::vector<double> f, fs;
+  dynamics::ParachuteSample ps;
+  bool stiff = false;  // StiffDerivatives gave a stiff part
+};
+StiffEvaluation EvaluateStiff(const StretchedPair& sp) {
+  const dynamics::System& sys = sp.deck.model->system;
+  StiffEvaluation e;
+  e.f.resize(sys.state_size());
+  e.fs.resize(sys.state_size());
+  sys.Derivatives(0.0, sp.x.data(), sp.d, e.f.data());
+  e.stiff = sys.StiffDerivatives(0.0, sp.x.data(), sp.d, e.fs.data());
+  sys.SampleParachute(0, 0.0, sp.x.data(), sp.d, &e.ps);
+  return e;
+}
+
 // The stiff part of the derivative (System::StiffDerivatives), which the BDF integrator's
 // Newton matrix re-differences between full Jacobians (docs/integrators.md "Jacobian"):
 // the kinematic rows are the derivative's own, the accelerations are exactly the bridle legs'
@@ -166,12 +183,10 @@ TEST(MultiBody, StiffPartIsTheBridleAndTheKinematics) {
     xc[dynamics::slot::kRate + k] = w_can[k];
   }
   const size_t n = sys.state_size();
-  std::vector<double> f(n), fs(n);
-  sys.Derivatives(0.0, x.data(), d, f.data());
-  ASSERT_TRUE(sys.StiffDerivatives(0.0, x.data(), d, fs.data()));
-
-  dynamics::ParachuteSample ps;
-  sys.SampleParachute(0, 0.0, x.data(), d, &ps);
+  const StiffEvaluation ev = EvaluateStiff(sp);
+  ASSERT_TRUE(ev.stiff);
+  const std::vector<double>&f = ev.f, &fs = ev.fs;
+  const dynamics::ParachuteSample& ps = ev.ps;
   ASSERT_EQ(ps.leg_count, 3u);
   ASSERT_GT(ps.tension, 100.0);  // N: the legs carry load
   // The legs' loads from their forces and the geometry.
@@ -232,12 +247,10 @@ TEST(TwoBody, StiffPartIsTheRiserAndTheKinematics) {
   const size_t pay = sp.pay, can = sp.can;
   double* xp = x.data() + sys.offset(pay);
   for (int k = 0; k < 3; ++k) xp[dynamics::slot::kRate + k] = 0.2 * (k + 1);  // rad/s
-  const size_t n = sys.state_size();
-  std::vector<double> f(n), fs(n);
-  sys.Derivatives(0.0, x.data(), d, f.data());
-  ASSERT_TRUE(sys.StiffDerivatives(0.0, x.data(), d, fs.data()));
-  dynamics::ParachuteSample ps;
-  sys.SampleParachute(0, 0.0, x.data(), d, &ps);
+  const StiffEvaluation ev = EvaluateStiff(sp);
+  ASSERT_TRUE(ev.stiff);
+  const std::vector<double>&f = ev.f, &fs = ev.fs;
+  const dynamics::ParachuteSample& ps = ev.ps;
   ASSERT_GT(ps.tension, 100.0);  // N
   dynamics::BodySample bp;
   sys.Sample(pay, 0.0, x.data(), d, &bp);

@@ -103,6 +103,14 @@ bool RiserTension(const decelerator::Parachute& c, const Attachment& att, const 
   return true;
 }
 
+// True while parachute `c` (mode `m`) is inflating with both its vehicle and its body simulated:
+// its connector (bridle legs or riser) carries load between them.
+bool ConnectorAttached(const decelerator::Parachute& c, const decelerator::ParachuteMode& m,
+                       const DiscreteState& d) {
+  return m.phase == decelerator::ParachutePhase::kInflating && d.active[c.vehicle] &&
+         d.active[c.body];
+}
+
 struct BridleLoads {
   Vec3 on_canopy_I = Vec3::Zero();          ///< at the confluence point [N]
   Vec3 on_vehicle_I = Vec3::Zero();         ///< [N]
@@ -710,8 +718,7 @@ bool System::StiffDerivatives(double t, const double* x, const DiscreteState& d,
   }
   for (size_t p = 0; p < parachutes_.size(); ++p) {
     const decelerator::Parachute& c = parachutes_[p];
-    if (d.chutes[p].phase != decelerator::ParachutePhase::kInflating) continue;
-    if (!d.active[c.vehicle] || !d.active[c.body]) continue;
+    if (!ConnectorAttached(c, d.chutes[p], d)) continue;
     const bool rigid_vehicle = bodies_[c.vehicle].kind == BodyKind::kRigid6Dof;
     const Motion& v = s[c.vehicle];
     const Motion& b = s[c.body];
@@ -789,13 +796,8 @@ bool System::StiffJacobian(double t, const double* x, const DiscreteState& d, co
                            size_t k, double* J) const {
   (void)t;
   using decelerator::ParachuteModel;
-  using decelerator::ParachutePhase;
   if (planar_.enabled) return false;
-  auto attached = [&](size_t p) {
-    const decelerator::Parachute& c = parachutes_[p];
-    return d.chutes[p].phase == ParachutePhase::kInflating && d.active[c.vehicle] &&
-           d.active[c.body];
-  };
+  auto attached = [&](size_t p) { return ConnectorAttached(parachutes_[p], d.chutes[p], d); };
   for (size_t p = 0; p < parachutes_.size(); ++p) {
     const decelerator::Parachute& c = parachutes_[p];
     if (!attached(p)) continue;

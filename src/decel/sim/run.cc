@@ -202,11 +202,9 @@ class Runner {
     double last_end = 0.0;
   };
 
-  double Tension(size_t p, double t, const double* x) { return sys_.ConnectorTension(p, t, x, d_); }
-
   double TensionAt(size_t p, double t0, double h, double th) {
     integ_->DenseAt(t0 + th * h, xd_.data());
-    return Tension(p, t0 + th * h, xd_.data());
+    return sys_.ConnectorTension(p, t0 + th * h, xd_.data(), d_);
   }
 
   void TrackPeaks(double t0, double h) {
