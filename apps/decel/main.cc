@@ -72,8 +72,12 @@ int Run(const std::string& deck, std::string out_dir, bool quiet) {
     for (const auto& e : r.events) {
       std::cout << fmt::format("  event {:<28} t = {:.9g} s  ({})\n", e.name, e.time, e.trigger);
     }
-    for (const auto& [k, v] : r.metrics) {
-      if (std::isfinite(v)) std::cout << fmt::format("  {:<40} {:.6g}\n", k, v);
+    for (const auto& m : r.metrics) {
+      if (std::isfinite(m.value)) {
+        std::cout << fmt::format("  {:<40} {:.6g}\n", m.name, m.value);
+      } else {
+        std::cout << fmt::format("  {:<40} n/a: {}\n", m.name, m.null_reason);
+      }
     }
     std::cout << fmt::format("  outputs: {}/history.csv, events.csv, summary.json\n", out_dir);
   }

@@ -163,6 +163,10 @@ end_time: 0.7 s
       }
       const double x1 = peak / (cds * 0.5 * rho * vs * vs);
       EXPECT_NEAR(x1, PflanzX1(j, a), 1e-3) << "j = " << j << ", A = " << a;
+      // The opening-load metric (connector force in stage 0's opening window, docs/outputs.md)
+      // is the same peak: the stiff, critically damped riser carries the drag.
+      const double xm = Metric(o.r, "chute.peak_opening_force_N") / (cds * 0.5 * rho * vs * vs);
+      EXPECT_NEAR(xm, PflanzX1(j, a), 2e-3) << "j = " << j << ", A = " << a;
     }
   }
 }

@@ -250,8 +250,15 @@ TEST(Pendulum, DeployedAtStartPlacesTheCanopyAtLineStretch) {
   // Canopy CG ℓ above the confluence point, which is d·cos θ0 above the payload's CG.
   EXPECT_NEAR(h.at(0, "chute.altitude_m") - h.at(0, "payload.altitude_m"),
               kLineLength + p.d * std::cos(p.theta0 * kPi / 180.0), 1e-9);
-  EXPECT_EQ(test_support::Metric(o.r, "chute.line_stretch_time_s"), 0.0);
-  EXPECT_TRUE(std::isnan(test_support::Metric(o.r, "chute.line_stretch_speed_m_s")));
+  // Deployed at t = 0 without a line stretch: the line-stretch and snatch metrics are null,
+  // each with its reason (docs/outputs.md "Parachute metrics").
+  EXPECT_EQ(test_support::Metric(o.r, "chute.deploy_time_s"), 0.0);
+  for (const char* m : {"chute.line_stretch_time_s", "chute.line_stretch_speed_m_s",
+                        "chute.snatch_force_N", "chute.snatch_energy_J"}) {
+    EXPECT_TRUE(std::isnan(test_support::Metric(o.r, m))) << m;
+    EXPECT_NE(test_support::MetricNullReason(o.r, m).find("deployed_at_start"), std::string::npos)
+        << m;
+  }
 }
 
 TEST(Pendulum, DeployedAtStartNeedsAFillTimer) {

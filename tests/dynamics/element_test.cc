@@ -55,8 +55,8 @@ class SpeedObserver final : public dynamics::StepObserver {
   void OnDiscontinuity() override { ++seen_->discontinuities; }
   void AppendMetrics(const dynamics::System&, const dynamics::DiscreteState&,
                      const dynamics::FiredEvents& events, dynamics::Metrics* out) const override {
-    out->emplace_back("motor.max_speed_m_s", seen_->max_speed);
-    out->emplace_back("motor.burnout_time_s", events.LastTime("motor.burnout"));
+    out->push_back({"motor.max_speed_m_s", seen_->max_speed, ""});
+    out->push_back({"motor.burnout_time_s", events.LastTime("motor.burnout"), "no burnout"});
   }
 
  private:
@@ -181,9 +181,9 @@ TEST(Element, AddedFromOutsideMatchesTheClosedForm) {
   EXPECT_EQ(seen.discontinuities, 1);
   const double speed = std::hypot(20.0 + a * tb, kG * T);
   ASSERT_EQ(r.metrics.size(), 2u);
-  EXPECT_EQ(r.metrics[0].first, "motor.max_speed_m_s");
-  EXPECT_NEAR(r.metrics[0].second, speed, 1e-9);
-  EXPECT_EQ(r.metrics[1].second, tb);
+  EXPECT_EQ(r.metrics[0].name, "motor.max_speed_m_s");
+  EXPECT_NEAR(r.metrics[0].value, speed, 1e-9);
+  EXPECT_EQ(r.metrics[1].value, tb);
 }
 
 // No fixed cap on the number of bodies: 64 point masses from different heights fall in

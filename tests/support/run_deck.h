@@ -40,11 +40,20 @@ inline std::string DeckErrors(const std::string& text, const std::string& name =
 }
 
 inline double Metric(const sim::RunResult& r, const std::string& name) {
-  for (const auto& [k, v] : r.metrics) {
-    if (k == name) return v;
+  for (const auto& m : r.metrics) {
+    if (m.name == name) return m.value;
   }
   ADD_FAILURE() << "no metric " << name;
   return std::nan("");
+}
+
+/// Why a metric is null ("" when it is a number).
+inline std::string MetricNullReason(const sim::RunResult& r, const std::string& name) {
+  for (const auto& m : r.metrics) {
+    if (m.name == name) return m.null_reason;
+  }
+  ADD_FAILURE() << "no metric " << name;
+  return "";
 }
 
 inline double EventTime(const sim::RunResult& r, const std::string& name) {

@@ -528,6 +528,23 @@ double ParachuteElement::KnownTime(const EventSpec& e, const DiscreteState& d) c
   return nan;
 }
 
+double ParachuteElement::StageFullOpenTime(const DiscreteState& d, double t,
+                                           const double* x) const {
+  const ParachuteMode& m = mode(d);
+  if (m.phase != ParachutePhase::kInflating) return std::numeric_limits<double>::quiet_NaN();
+  for (size_t k = 0; k < events_.size(); ++k) {
+    const EventSpec& e = events_[k];
+    if (e.kind != EventKind::kFullOpen || e.stage != m.stage) continue;
+    const double known = KnownTime(e, d);
+    if (std::isfinite(known)) return known;
+    const auto& law = c_.stages[static_cast<size_t>(e.stage)].inflation;
+    if (law.radius.empty()) break;
+    const double xi = (x[state_offset() + 2] - m.stage_distance_start) / c_.diameter;
+    return xi >= law.radius.x().back() ? t : std::numeric_limits<double>::quiet_NaN();
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 double ParachuteElement::EventTime(size_t k, const DiscreteState& d) const {
   return KnownTime(events_[k], d);
 }
@@ -654,7 +671,7 @@ void ParachuteElement::Outputs(const System& sys, double t, const double* x, con
   const double nan = std::numeric_limits<double>::quiet_NaN();
   size_t k = 0;
   o[k++] = attached ? ps.tension : nan;
-  o[k++] = attached ? ps.elongation / c_.line_length : nan;
+  o[k++] = attached && c_.line_length > 0.0 ? ps.elongation / c_.line_length : nan;
   o[k++] = attached ? (ps.slack ? 1.0 : 0.0) : nan;
   o[k++] = ps.deployed_length;
   o[k++] = phase == ParachutePhase::kStowed ? nan : ps.separation;

@@ -87,6 +87,15 @@ class ParachuteElement : public dynamics::Element {
   /// Offset of its first continuous state (deployed length) in the state vector.
   size_t state_offset() const { return layout().state_offset; }
 
+  /// A line stretch with a snatch can happen: the lines pay out from a pack (not
+  /// `deployed_at_start`) onto a connector that stays after it (not the simple model, whose
+  /// canopy joins the vehicle at line stretch).
+  bool HasSnatch() const { return !c_.deployed_at_start && !RidesWithVehicle(); }
+  /// When the current stage is (or will be) fully open [s]: from its law and timer when they
+  /// fix it; for `dcldyn` tables against fill distance, `t` once the state x at t has reached
+  /// the tables' end, else NaN. NaN unless inflating.
+  double StageFullOpenTime(const dynamics::DiscreteState& d, double t, const double* x) const;
+
   /// Evaluates the parachute at (t, x): connector, canopy and added-mass quantities.
   void Sample(const dynamics::System& sys, double t, const double* x,
               const dynamics::DiscreteState& d, ParachuteSample* out) const;

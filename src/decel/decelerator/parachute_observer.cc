@@ -9,6 +9,27 @@
 
 namespace decel::decelerator {
 
+LoadPeakTracker::LoadPeakTracker(const ParachuteElement& chute) : chute_(chute) {
+  const size_t n = chute.parachute().stages.size();
+  stage_max.assign(n, kNaN);
+  opening_force.assign(n, kNaN);
+  opening_time.assign(n, kNaN);
+  opening_window_end.assign(n, kNaN);
+  stage_seen.assign(n, 0);
+  snatch_settled = !chute.HasSnatch();
+}
+
+double LoadPeakTracker::Record(size_t stage, bool in_window) const {
+  // NaN (no record yet) compares false: fmin ignores it, and a missing record is 0.
+  double r = std::fmin(max_force, stage < stage_max.size() ? stage_max[stage] : kNaN);
+  if (in_window && stage < opening_force.size()) {
+    const double w =
+        (stage == 0 && chute_.HasSnatch() && !snatch_found) ? pending_force : opening_force[stage];
+    r = std::isfinite(w) ? std::fmin(r, w) : 0.0;
+  }
+  return std::isfinite(r) ? r : 0.0;
+}
+
 double LoadPeakTracker::TensionAt(const dynamics::System& sys, const dynamics::DiscreteState& d,
                                   const dynamics::StepView& step, double theta) const {
   const double* x = step.StateAt(theta);
@@ -27,13 +48,15 @@ void LoadPeakTracker::OnStep(const dynamics::System& sys, const dynamics::Discre
   f[4] = TensionAt(sys, d, step, 1.0);
   cache_time_ = t0 + h;
   cache_value_ = f[4];
-  const bool settled = snatch_found && past_snatch_;
+  const bool settled = snatch_settled;
+  const size_t st_now = static_cast<size_t>(std::max(m.stage, 0));
+  const bool in_window = phase == ParachutePhase::kInflating &&
+                         st_now < opening_window_end.size() && !(t0 > opening_window_end[st_now]);
+  const double record = Record(st_now, in_window);
   {
     // Far below every record after the snatch transient, the ends (well below: 80 %) or
     // the ends and the middle (90 %) are enough; otherwise five samples and refinement.
-    const size_t st0 = static_cast<size_t>(std::max(m.stage, 0));
-    const double srec = st0 < stage_max.size() ? stage_max[st0] : 0.0;
-    const double rec = std::min({max_force, srec, opening_force});
+    const double rec = record;
     const bool far = settled && std::max(f[0], f[4]) < 0.8 * rec;
     f[2] = far ? std::max(f[0], f[4]) : TensionAt(sys, d, step, 0.5);
     const double top = std::max({f[0], f[2], f[4]});
@@ -41,6 +64,7 @@ void LoadPeakTracker::OnStep(const dynamics::System& sys, const dynamics::Discre
       max_at_end_ = f[4] >= top;
       last_end_ = f[4];
       last_phase_ = phase;
+      if (phase == ParachutePhase::kInflating) Assign(sys, d, step, f, kNaN, kNaN, false);
       return;
     }
   }
@@ -68,10 +92,7 @@ void LoadPeakTracker::OnStep(const dynamics::System& sys, const dynamics::Discre
   // the bracket is its outer quarter, with a midpoint sample.
   double th = 0.25 * jb, fm = f[jb];
   // Refinement only matters where this step may hold a new record (or the snatch).
-  const size_t st_now = static_cast<size_t>(std::max(m.stage, 0));
-  const double stage_record = st_now < stage_max.size() ? stage_max[st_now] : 0.0;
-  const double record = std::min({max_force, stage_record, past_snatch_ ? opening_force : 0.0});
-  const bool refine = !end_max && (!snatch_found || !past_snatch_ || fm >= 0.98 * record);
+  const bool refine = !end_max && (!snatch_settled || fm >= 0.98 * record);
   double center = th, half = 0.25, fl, fc, fr;
   if (!refine) {
     fl = fc = fr = 0.0;  // no refinement: the largest sample stands
@@ -108,33 +129,102 @@ void LoadPeakTracker::OnStep(const dynamics::System& sys, const dynamics::Discre
   const bool local = (th > 0.0 && th < 1.0 && fm > f[0] && fm > f[4]) ||
                      (th == 0.0 && (max_at_end_ || first_after_stretch) && f[1] < f[0]);
   max_at_end_ = th == 1.0 || (jb == 4 && fm <= f[4]);
-  if (fm > max_force) max_force = fm, max_time = tm;
-  if (phase == ParachutePhase::kInflating) {
-    const size_t st = static_cast<size_t>(m.stage);
-    if (stage_max.size() <= st) stage_max.resize(st + 1, 0.0);
-    stage_max[st] = std::max(stage_max[st], fm);
-    if (!snatch_found && local && fm > 0.0) {
-      snatch_found = true;
-      snatch_force = fm;
-      snatch_time = tm;
-      last_end_ = f[4];
-    } else if (snatch_found) {
-      // The opening load is the largest force after the snatch transient, i.e. once the
-      // force has passed its first minimum after the snatch peak.
-      if (!past_snatch_) {
-        double prev = last_end_;
-        for (int j = 0; j < 5 && !past_snatch_; ++j) {
-          if (f[j] > prev) past_snatch_ = true;
-          prev = f[j];
-        }
-      }
-      last_end_ = f[4];
-      if (past_snatch_ && fm > opening_force) {
-        opening_force = fm;
-        opening_time = tm;
-      }
+  if (!(fm <= max_force)) max_force = fm, max_time = tm;
+  if (phase == ParachutePhase::kInflating) Assign(sys, d, step, f, fm, tm, local);
+}
+
+void LoadPeakTracker::Assign(const dynamics::System& sys, const dynamics::DiscreteState& d,
+                             const dynamics::StepView& step, const double* f, double fm, double tm,
+                             bool local) {
+  const ParachuteMode& m = chute_.mode(d);
+  const size_t st = static_cast<size_t>(m.stage);
+  if (st >= stage_max.size()) return;
+  const double t0 = step.t0(), t1 = t0 + step.h();
+  // A skipped step (no new record possible) has only its samples' largest.
+  if (!std::isfinite(fm)) {
+    fm = std::max(f[0], f[4]);
+    tm = f[4] >= f[0] ? t1 : t0;
+  }
+  if (!(fm <= stage_max[st])) stage_max[st] = fm;
+  if (static_cast<int>(st) != stage_) {
+    stage_ = static_cast<int>(st);
+    full_open_ = kNaN;
+    stage_seen[st] = 1;
+    // The next stage's start closes the previous stage's window.
+    if (st > 0 && !(opening_window_end[st - 1] <= m.stage_start)) {
+      opening_window_end[st - 1] = m.stage_start;
     }
   }
+  // The opening window: from the stage's start to one inflation duration, and at least
+  // kMinOpeningAfterFull, after it is fully open.
+  if (!std::isfinite(full_open_)) {
+    full_open_ = chute_.StageFullOpenTime(d, t1, step.StateAt(1.0));
+    if (std::isfinite(full_open_)) {
+      opening_window_end[st] =
+          full_open_ + std::max(full_open_ - m.stage_start, kMinOpeningAfterFull);
+    }
+  }
+  bool in_window = !(tm > opening_window_end[st]);
+  if (!in_window && t0 < opening_window_end[st]) {
+    // The step crosses the window's end after its largest force: the window's part of it
+    // ends there (its largest value there, at the end of a rise, or at its start).
+    const double te = opening_window_end[st];
+    const double fe = TensionAt(sys, d, step, (te - t0) / step.h());
+    fm = f[0] >= fe ? f[0] : fe;
+    tm = f[0] >= fe ? t0 : te;
+    in_window = true;
+  }
+
+  // The line-stretch window (stage 0 of a parachute with a snatch): from line stretch to the
+  // force's first minimum after its first local maximum above the floor.
+  if (st == 0 && chute_.HasSnatch() && !snatch_settled) {
+    if (!std::isfinite(snatch_floor_)) {
+      dynamics::BodySample v;
+      sys.Sample(chute_.parachute().vehicle, t0, step.StateAt(0.0), d, &v, false);
+      const double q = 0.5 * v.air.density * v.aero_in.speed * v.aero_in.speed;
+      snatch_floor_ = kSnatchFloor * q * chute_.parachute().stages[0].drag_area;
+    }
+    if (!snatch_found) {
+      if (local && fm > snatch_floor_ && in_window) {
+        snatch_found = true;
+        snatch_force = fm;
+        snatch_time = tm;
+        last_end_ = f[4];
+        return;
+      }
+      // Before a snatch peak, the rise belongs to the opening (if none comes, it is all
+      // the opening's).
+    } else {
+      // The first sample that rises ends the snatch transient; the opening search starts
+      // there (the falling tail before it is the snatch's).
+      double prev = last_end_;
+      int rise = -1;
+      for (int j = 0; j < 5 && rise < 0; ++j) {
+        if (f[j] > prev) rise = j;
+        prev = f[j];
+      }
+      last_end_ = f[4];
+      if (rise < 0) return;
+      snatch_settled = true;
+      if (rise > 0) {
+        int jb = rise;
+        for (int j = rise; j < 5; ++j) {
+          if (f[j] > f[jb]) jb = j;
+        }
+        if (!(f[jb] <= fm) || tm < t0 + 0.25 * (rise - 1) * step.h()) {
+          fm = f[jb];
+          tm = t0 + 0.25 * jb * step.h();
+        }
+      }
+    }
+    if (!in_window) snatch_settled = true;  // the window closed without a settled snatch
+  }
+  last_end_ = f[4];
+  if (!in_window) return;
+  const bool pending = st == 0 && chute_.HasSnatch() && !snatch_found;
+  double& force = pending ? pending_force : opening_force[st];
+  double& time = pending ? pending_time : opening_time[st];
+  if (!(fm <= force)) force = fm, time = tm;
 }
 
 void SteadyDescentTracker::OnStep(const dynamics::System& sys, const dynamics::DiscreteState& d,
@@ -146,13 +236,14 @@ void SteadyDescentTracker::OnStep(const dynamics::System& sys, const dynamics::D
       m.stage + 1 != static_cast<int>(c.stages.size()) || !(h > 0.0)) {
     return;
   }
-  const double full = FullOpenTime(c.stages.back().inflation, m.stage_fill_time);
-  if (!(t0 >= m.stage_start + (std::isfinite(full) ? full : 0.0))) return;
+  const double full = chute_.StageFullOpenTime(d, t0, step.StateAt(0.0));
+  if (!(t0 >= full)) return;
+  open = true;
   dynamics::BodySample a, b;
   sys.Sample(c.vehicle, t0, step.StateAt(0.0), d, &a);
   sys.Sample(c.vehicle, t0 + h, step.StateAt(1.0), d, &b);
   const double accel = (b.v_N.z() - a.v_N.z()) / h;
-  if (std::abs(accel) < 0.01 * b.gravity_I.norm()) {
+  if (std::abs(accel) < kAccelerationFraction * b.gravity_I.norm() && b.v_N.z() > 0.0) {
     found = true;
     time = t0 + h;
     altitude = b.geodetic.altitude;
@@ -173,26 +264,92 @@ void ParachuteObserver::AppendMetrics(const dynamics::System&, const dynamics::D
   const Parachute& c = chute_.parachute();
   const ParachuteMode& mode = chute_.mode(d);
   const LoadPeakTracker& pk = peaks_;
-  auto add = [&](const std::string& k, double v) { out->emplace_back(c.name + "." + k, v); };
-  add("deploy_time_s", mode.deploy_time);
-  add("line_stretch_time_s", mode.line_stretch_time);
-  add("bag_strip_time_s", mode.line_stretch_time - mode.deploy_time);
-  add("line_stretch_speed_m_s", mode.line_stretch_speed);
-  add("snatch_energy_J", mode.snatch_energy);
-  add("snatch_force_N", pk.snatch_found ? pk.snatch_force : std::nan(""));
-  add("snatch_time_s", pk.snatch_time);
-  add("peak_opening_force_N", pk.opening_force > 0.0 ? pk.opening_force : std::nan(""));
-  add("peak_opening_time_s", pk.opening_time);
-  add("peak_force_N", pk.max_force);
-  add("peak_force_time_s", pk.max_time);
-  for (size_t k = 0; k < pk.stage_max.size(); ++k) {
-    add(fmt::format("stage{}_peak_force_N", k), pk.stage_max[k]);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // Each metric is a number, or NaN with the first reason that applies (docs/outputs.md).
+  auto add = [&](const std::string& k, double v, const std::string& why) {
+    const bool num = std::isfinite(v);
+    out->push_back({c.name + "." + k, num ? v : nan, num ? std::string() : why});
+  };
+  const bool deployed = std::isfinite(mode.deploy_time);
+  const std::string not_deployed = mode.phase == ParachutePhase::kReleased
+                                       ? "released (jettisoned) before it was deployed"
+                                       : "not deployed before the run ended";
+  const bool stretched = !c.deployed_at_start && std::isfinite(mode.line_stretch_time);
+  const std::string no_stretch =
+      c.deployed_at_start ? "deployed at the start (deployed_at_start): no deployment, no line "
+                            "stretch"
+      : !deployed         ? not_deployed
+                          : "no line stretch before the run ended";
+  add("deploy_time_s", mode.deploy_time, not_deployed);
+  add("line_stretch_time_s", stretched ? mode.line_stretch_time : nan, no_stretch);
+  add("bag_strip_time_s", stretched ? mode.line_stretch_time - mode.deploy_time : nan, no_stretch);
+  add("line_stretch_speed_m_s", stretched ? mode.line_stretch_speed : nan, no_stretch);
+  add("snatch_energy_J", stretched ? mode.snatch_energy : nan, no_stretch);
+  std::string no_snatch = no_stretch;
+  if (stretched && !chute_.HasSnatch()) {
+    no_snatch =
+        "simple model: the canopy joins the vehicle at line stretch (no connector, no "
+        "snatch load)";
+  } else if (stretched && !pk.snatch_found) {
+    no_snatch =
+        "no local maximum of the connector force in stage 0's opening window after line "
+        "stretch (the load rose straight to the opening)";
   }
-  add("full_open_time_s",
-      events.LastTime(fmt::format("{}.stage{}_full_open", c.name, c.stages.size() - 1)));
-  add("steady_descent_time_s", steady_.time);
-  add("steady_descent_rate_m_s", steady_.rate);
-  add("altitude_lost_to_steady_descent_m", mode.line_stretch_altitude - steady_.altitude);
+  add("snatch_force_N", pk.snatch_found ? pk.snatch_force : nan, no_snatch);
+  add("snatch_time_s", pk.snatch_found ? pk.snatch_time : nan, no_snatch);
+  // Opening: per stage, then the largest.
+  double open_f = nan, open_t = nan;
+  std::string open_why = deployed ? "no stage's opening window was reached" : not_deployed;
+  for (size_t k = 0; k < c.stages.size(); ++k) {
+    double f = pk.opening_force[k], t = pk.opening_time[k];
+    std::string why;
+    if (!pk.stage_seen[k]) {
+      why = deployed ? fmt::format("stage {} did not start before the run ended", k) : not_deployed;
+    } else if (k == 0 && c.deployed_at_start &&
+               c.stages[0].inflation.kind == InflationLaw::Kind::kInstant) {
+      f = t = nan;
+      why = "fully open at the start (deployed_at_start with instant inflation): no opening";
+    } else if (k == 0 && chute_.HasSnatch() && !pk.snatch_found) {
+      f = pk.pending_force, t = pk.pending_time;
+      why = "no force in stage 0's opening window";
+    } else {
+      why = k == 0 && pk.snatch_found ? "stage 0's opening window ended within the snatch transient"
+                                      : fmt::format("no force in stage {}'s opening window", k);
+    }
+    add(fmt::format("stage{}_opening_force_N", k), f, why);
+    add(fmt::format("stage{}_opening_time_s", k), t, why);
+    if (std::isfinite(f) && !(f <= open_f)) open_f = f, open_t = t;
+    if (k == 0) open_why = why;
+  }
+  add("peak_opening_force_N", open_f, open_why);
+  add("peak_opening_time_s", open_t, open_why);
+  const std::string never = deployed ? "no connector force was sampled" : not_deployed;
+  add("peak_force_N", pk.max_force, never);
+  add("peak_force_time_s", pk.max_time, never);
+  for (size_t k = 0; k < c.stages.size(); ++k) {
+    add(fmt::format("stage{}_peak_force_N", k), pk.stage_max[k],
+        deployed ? fmt::format("stage {} did not start before the run ended", k) : not_deployed);
+  }
+  const bool released = mode.phase == ParachutePhase::kReleased;
+  const char* until = released ? "before it was released" : "before the run ended";
+  const std::string last = fmt::format("stage{}_full_open", c.stages.size() - 1);
+  const std::string not_open = deployed
+                                   ? fmt::format("the last stage (stage {}) did not open fully {}",
+                                                 c.stages.size() - 1, until)
+                                   : not_deployed;
+  add("full_open_time_s", events.LastTime(fmt::format("{}.{}", c.name, last)), not_open);
+  const std::string unsteady =
+      steady_.open ? fmt::format(
+                         "the vehicle's vertical acceleration did not stay below 1 % of "
+                         "gravity over a step, descending, {}",
+                         until)
+                   : not_open;
+  add("steady_descent_time_s", steady_.time, unsteady);
+  add("steady_descent_rate_m_s", steady_.rate, unsteady);
+  add("steady_descent_altitude_m", steady_.altitude, unsteady);
+  add("altitude_lost_to_steady_descent_m",
+      stretched ? mode.line_stretch_altitude - steady_.altitude : nan,
+      stretched ? unsteady : no_stretch);
 }
 
 }  // namespace decel::decelerator

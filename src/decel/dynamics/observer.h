@@ -37,7 +37,14 @@ class FiredEvents {
   virtual double LastTime(const std::string& name) const = 0;
 };
 
-using Metrics = std::vector<std::pair<std::string, double>>;
+/// One metric of a run (docs/outputs.md "Metrics"): its value, or NaN and the reason the
+/// metric does not apply to this run (written as null with that reason).
+struct Metric {
+  std::string name;
+  double value = 0.0;
+  std::string null_reason;  ///< why `value` is NaN; empty when it is a number
+};
+using Metrics = std::vector<Metric>;
 
 class StepObserver {
  public:

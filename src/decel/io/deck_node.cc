@@ -299,6 +299,18 @@ MapReader::MapReader(const DeckNode* node, Diagnostics* diag) : node_(node), dia
     AddError(*diag_, *node_,
              fmt::format("expected a map of keys but found {}", KindName(node_->kind)));
     node_ = nullptr;
+    reported_ = true;
+  }
+}
+
+void MapReader::MissingInAbsentMap(const std::string& key) const {
+  if (reported_) return;
+  if (parent_) {
+    const std::string map_path = parent_->path.empty() ? key_ : parent_->path + "." + key_;
+    ErrorAtMark(*diag_, parent_->mark, map_path + "." + key,
+                fmt::format("missing required key (the map '{}' is absent)", key_));
+  } else {
+    diag_->Add(Diagnostic{"", 0, 0, key, "missing required key"});
   }
 }
 
@@ -370,9 +382,7 @@ std::optional<double> MapReader::OptionalQuantity(const std::string& key, const 
 double MapReader::Quantity(const std::string& key, const Dimension& dim,
                            std::optional<double> fallback, Range range) const {
   const DeckNode* n = Get(key, !fallback.has_value() && node_ != nullptr);
-  if (!node_ && !fallback) {
-    diag_->Add(Diagnostic{"", 0, 0, key, "missing required key"});
-  }
+  if (!node_ && !fallback) MissingInAbsentMap(key);
   if (!n) return fallback.value_or(0.0);
   auto v = ScalarQuantity(*n, dim, *diag_);
   if (!v) return fallback.value_or(0.0);
@@ -480,7 +490,16 @@ std::string MapReader::Path(const std::string& key, bool required, bool must_exi
 }
 
 MapReader MapReader::Map(const std::string& key, bool required) const {
-  return MapReader(Get(key, required), diag_);
+  MapReader m(Get(key, required), diag_);
+  if (!m.node_ && !m.reported_) {
+    // Absent: a required map was just reported (its keys add nothing); an optional one that
+    // is read anyway locates its missing keys here. A map absent because this one is
+    // absent inherits its state.
+    m.parent_ = node_ ? node_ : parent_;
+    m.key_ = node_ ? key : key_ + "." + key;
+    m.reported_ = reported_ || (required && node_ != nullptr);
+  }
+  return m;
 }
 
 std::vector<MapReader> MapReader::MapList(const std::string& key, bool required) const {

@@ -139,8 +139,15 @@ class MapReader {
   void Error(const std::string& key, const std::string& message) const;
 
  private:
+  // A required key read from an absent map: nothing when the map's absence (or its wrong
+  // kind) was already reported; otherwise one error located at the enclosing map.
+  void MissingInAbsentMap(const std::string& key) const;
+
   const DeckNode* node_;
   Diagnostics* diag_;
+  const DeckNode* parent_ = nullptr;  // the map that lacks this one (Map() of an absent key)
+  std::string key_;                   // this map's key in parent_
+  bool reported_ = false;             // this map's absence or kind is already a diagnostic
 };
 
 /// Converts a scalar node to SI; reports into diag and returns nullopt on failure.

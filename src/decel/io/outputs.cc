@@ -92,9 +92,17 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
         {{"name", e.name}, {"time_s", e.time}, {"trigger", e.trigger}, {"actions", e.actions}});
   }
   j["events"] = evs;
+  // Every metric that is null says why (docs/outputs.md "Parachute metrics").
   auto metrics = nlohmann::json::object();
-  for (const auto& [k, v] : r.metrics) metrics[k] = Finite(v);
+  auto reasons = nlohmann::json::object();
+  for (const auto& mt : r.metrics) {
+    metrics[mt.name] = Finite(mt.value);
+    if (!std::isfinite(mt.value)) {
+      reasons[mt.name] = mt.null_reason.empty() ? "not a finite number" : mt.null_reason;
+    }
+  }
   j["metrics"] = metrics;
+  j["metric_null_reasons"] = reasons;
   // Final (or last good) state of every active body, in the history's columns.
   const auto& names = sim::BodyQuantityNames();
   std::vector<double> q(names.size());

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace decel::io {
@@ -146,10 +147,23 @@ bool ParseParachute(const MapReader& r, const std::vector<dynamics::Body>& bodie
     auto a = r.QuantityList("attach", dim::kLength, 3);
     if (a.size() == 3) c.attach_B = Vec3(a[0], a[1], a[2]);
   }
-  c.pack_mass = r.Quantity("pack_mass", dim::kMass, std::nullopt, MapReader::Positive());
-  c.diameter = r.Quantity("diameter", dim::kLength, std::nullopt, MapReader::Positive());
-  c.line_length = r.Quantity("line_length", dim::kLength, std::nullopt, MapReader::Positive());
-  c.connector = ParseConnector(r.Map("connector", true));
+  // A simple canopy that starts open has no lines and no pack of its own: its mass rides in
+  // the vehicle's and its drag acts at `attach`, so pack_mass, line_length and connector
+  // change nothing and are optional (docs/deck.md "Parachutes"). Every other case pays the
+  // lines out of a pack on the connector, or hangs a canopy body on it.
+  c.deployed_at_start = r.Bool("deployed_at_start", false);
+  const bool no_lines = c.model == decelerator::ParachuteModel::kSimple && c.deployed_at_start;
+  c.pack_mass =
+      r.Quantity("pack_mass", dim::kMass, no_lines ? std::optional<double>(0.0) : std::nullopt,
+                 no_lines ? MapReader::NonNegative() : MapReader::Positive());
+  c.line_length =
+      r.Quantity("line_length", dim::kLength, no_lines ? std::optional<double>(0.0) : std::nullopt,
+                 no_lines ? MapReader::NonNegative() : MapReader::Positive());
+  if (!no_lines || r.Has("connector")) c.connector = ParseConnector(r.Map("connector", true));
+  // D0 enters only through t_f = n·D0/V, tables against fill distance s/D0 and the POST2
+  // apparent mass; it is required below when one of them is used.
+  c.diameter = r.OptionalQuantity("diameter", dim::kLength, MapReader::Positive())
+                   .value_or(std::numeric_limits<double>::quiet_NaN());
   // Bridle (multi-body model): legs from vehicle points to the confluence point `attach`.
   // (Read for every model, so one parachute file serves the multi-body and simple models;
   // only the multi-body model uses it.)
@@ -266,9 +280,26 @@ bool ParseParachute(const MapReader& r, const std::vector<dynamics::Body>& bodie
     c.stages.push_back(std::move(st));
   }
 
+  // The nominal diameter, where a model uses it.
+  if (!r.Has("diameter")) {
+    std::string user;
+    for (size_t k = 0; k < c.stages.size() && user.empty(); ++k) {
+      const InflationLaw& law = c.stages[k].inflation;
+      if (law.kind == InflationLaw::Kind::kGrowth && !(law.fill_time > 0.0)) {
+        user = fmt::format("stage {}'s fill_constant (t_f = n·D0/V)", k);
+      } else if (law.kind == InflationLaw::Kind::kDcldyn && law.versus_fill_distance) {
+        user = fmt::format("stage {}'s tables against fill distance s/D0", k);
+      }
+    }
+    if (user.empty() && c.buoyancy.enabled) user = "the apparent mass K_A·π·ρ·D0³";
+    if (!user.empty()) {
+      r.Error("diameter",
+              fmt::format("missing required key: the nominal diameter D0 is used by {}", user));
+    }
+  }
+
   // Starting deployed (docs/decelerator.md §4): the first stage starts at t = 0, before any
   // airspeed is known to the discrete state, so its fill time must be a timer.
-  c.deployed_at_start = r.Bool("deployed_at_start", false);
   if (c.deployed_at_start) {
     if (!c.stages.empty() && c.stages[0].inflation.kind == InflationLaw::Kind::kGrowth &&
         !(c.stages[0].inflation.fill_time > 0.0)) {

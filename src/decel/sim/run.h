@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "decel/dynamics/observer.h"
 #include "decel/sim/integrator.h"
 #include "decel/sim/model.h"
 #include "decel/sim/recorder.h"
@@ -36,8 +37,9 @@ struct RunResult {
   std::vector<Recorder::RangeCounts> range;  ///< per body: rows evaluated out of range
   long rows = 0;
   /// Scalar results of the elements' step observers (dynamics/observer.h), in element order:
-  /// a parachute's timeline and loads (docs/decelerator.md), `<chute>.<metric>_<unit>`.
-  std::vector<std::pair<std::string, double>> metrics;
+  /// a parachute's timeline and loads (docs/outputs.md "Parachute metrics"),
+  /// `<chute>.<metric>_<unit>`; a metric that does not apply is NaN with its reason.
+  dynamics::Metrics metrics;
 };
 
 /// Runs `model`, streaming rows to `sink` (may be null). Never throws for a numerical
