@@ -20,6 +20,7 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
   auto model = std::make_shared<sim::Model>();
   model->name = top.String("name", default_name);
   top.String("description", "");
+  if (const DeckNode* report = top.Get("report")) MarkAllRead(*report);  // docs/report.md
 
   // Environment.
   dynamics::Environment env;
