@@ -78,3 +78,14 @@ events:
 integrator: {method: bdf, rtol: 1e-6, atol: 1e-6, atol_rate: 1e-5 rad/s, max_step: 5 s}
 output: {interval: 1 s}
 end_time: 10000 s                      # touchdown ends the run (flight: T0 + 8869.8 s)
+# Drawn over the run by `decel report` (docs/report.md): the HASI descent profile, the time after
+# T0 and altitude of the descent rows of hasi_atmosphere.csv (data/titan/README.md), without the
+# entry rows (t < 0) and the 0 m row the table adds at the impact time.
+report:
+  reference:
+    - label: HASI descent profile (Fulchignoni et al. 2005)
+      file: ../../data/titan/hasi_atmosphere.csv
+      x: time_after_t0
+      y: altitude
+      history: probe.altitude_m
+      above: {time_after_t0: 0 s, altitude: 0 m}

@@ -1,16 +1,22 @@
-"""`decel report DIR` writes a self-contained HTML report that renders in headless Chromium."""
+"""`decel report DIR` writes a self-contained HTML report that renders in headless Chromium:
+the design-review page of a run (docs/report.md) and the campaign report."""
 import csv
 import json
+import math
 import os
 import re
 import shutil
 import subprocess
+from html.parser import HTMLParser
 
 import matplotlib.image as mpimg
 import numpy as np
 import pytest
 
-from conftest import FIRST_DROP
+from conftest import FIRST_DROP, SOURCE_DIR
+
+HUYGENS_SIMPLE = SOURCE_DIR / "examples" / "huygens" / "huygens_simple.yaml"
+HASI = SOURCE_DIR / "data" / "titan" / "hasi_atmosphere.csv"
 
 CHROMIUM = "/usr/bin/chromium"
 
@@ -75,7 +81,14 @@ def _campaign_folder(path):
     return path
 
 
-def _render(html_path, tmp_path):
+def _render(html_path, tmp_path, screenshot=True):
+    dom = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu",
+                          "--dump-dom", f"file://{html_path}"],
+                         capture_output=True, text=True, timeout=120)
+    assert dom.returncode == 0
+    assert "<img" in dom.stdout
+    if not screenshot:
+        return dom.stdout
     shot = tmp_path / f"{html_path.parent.parent.name}.png"
     cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--enable-logging=stderr",
            "--v=0", f"--screenshot={shot}", "--window-size=1280,2000",
@@ -84,11 +97,6 @@ def _render(html_path, tmp_path):
     assert p.returncode == 0, p.stderr
     console = [l for l in p.stderr.splitlines() if "CONSOLE" in l or "Uncaught" in l]
     assert not console, console
-    dom = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu",
-                          "--dump-dom", f"file://{html_path}"],
-                         capture_output=True, text=True, timeout=120)
-    assert dom.returncode == 0
-    assert "<img" in dom.stdout
     img = mpimg.imread(shot)
     gray = img[..., :3].mean(axis=2)
     assert gray.var() > 1e-3
@@ -103,15 +111,269 @@ def _self_contained(text):
         assert src.startswith("data:image/png;base64,")
 
 
+class _Tables(HTMLParser):
+    """Every <table> of a page as rows of cell texts, keyed by the id of its <section>; the
+    section ids in page order; the attributes of every <figure> and <tr>."""
+
+    def __init__(self):
+        super().__init__()
+        self.sections, self.tables, self.figures = [], {}, []
+        self._cell = self._row = self._rows = None
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "section" and "id" in a:
+            self.sections.append(a["id"])
+        elif tag == "table":
+            self._rows = []
+            self.tables.setdefault(self.sections[-1] if self.sections else "", []).append(
+                self._rows)
+        elif tag == "tr" and self._rows is not None:
+            self._row = []
+            self._rows.append((a.get("class", ""), self._row))
+        elif tag in ("td", "th") and self._row is not None:
+            self._cell = []
+        elif tag == "figure":
+            self.figures.append(a)
+
+    def handle_endtag(self, tag):
+        if tag in ("td", "th") and self._cell is not None:
+            self._row.append(" ".join("".join(self._cell).split()))
+            self._cell = None
+        elif tag == "table":
+            self._rows = None
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell.append(data)
+
+
+def _parse(text):
+    p = _Tables()
+    p.feed(text)
+    return p
+
+
+def _events_csv(folder):
+    with open(folder / "events.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _history_rows(folder, columns):
+    with open(folder / "history.csv", newline="") as f:
+        rd = csv.DictReader(f)
+        return [{c: float(row[c]) if row[c] else math.nan for c in columns} for row in rd]
+
+
+@pytest.fixture(scope="module")
+def huygens_report(tmp_path_factory, decel_binary):
+    """The simple-model Huygens descent (its deck includes huygens.yaml, which names the HASI
+    descent profile under report: reference) and its report."""
+    out = tmp_path_factory.mktemp("huygens") / "huygens_simple"
+    subprocess.run([decel_binary, "run", str(HUYGENS_SIMPLE), "-o", str(out), "-q"], check=True)
+    p = subprocess.run([decel_binary, "report", str(out)], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    return out, out / "report" / "index.html"
+
+
 def test_run_report_content(run_report):
     text = run_report.read_text()
     _self_contained(text)
     assert "Decel run report — first_drop" in text
     assert "first_drop.yaml" in text and "Decel: 0.1.0" in text
     assert "terminated" in text
-    assert "ballast_drop" in text and "probe.ground_impact" in text  # event timeline
-    assert "Requirements" in text and "Key metrics" in text
-    assert len(re.findall(r"<img ", text)) >= 4
+    page = _parse(text)
+    # The review order: the sequence of events and the loads first, the figures after.
+    assert page.sections[:2] == ["timeline", "loads"]
+    assert page.sections.index("landing") < page.sections.index("bodies")
+    folder = run_report.parent.parent
+    events = _events_csv(folder)
+    (timeline,) = page.tables["timeline"]
+    head, rows = timeline[0][1], timeline[1:]
+    assert [r[1][1].split(" ")[0] for r in rows] == [e["name"] for e in events]
+    # ballast_drop is the deck's; the ground impact is implicit (lighter style).
+    assert [cls for cls, _ in rows] == ["", "implicit"]
+    hist = _history_rows(folder, ["time_s", "probe.altitude_m", "probe.speed_m_s"])
+    for (cls, cells), e in zip(rows, events):
+        row = min(hist, key=lambda h: abs(h["time_s"] - float(e["time_s"])))
+        assert row["time_s"] == pytest.approx(float(e["time_s"]), abs=1e-9)  # a row per event
+        assert float(cells[head.index("probe altitude [m]")]) == pytest.approx(
+            row["probe.altitude_m"], abs=0.051)
+        assert float(cells[head.index("speed [m/s]")]) == pytest.approx(
+            row["probe.speed_m_s"], rel=1e-4)
+    # Landing: the drift from the drop point is the great-circle distance between the first
+    # and last rows (haversine on the equatorial radius, against the report's local north/east
+    # on the WGS-84 radii of curvature: equal to the flattening's order, 0.34 %).
+    (landing,) = page.tables["landing"]
+    lh, probe = landing[0][1], landing[1][1]
+    ll = _history_rows(folder, ["probe.latitude_deg", "probe.longitude_deg"])
+    p0, p1 = ll[0], ll[-1]
+    f0, f1 = math.radians(p0["probe.latitude_deg"]), math.radians(p1["probe.latitude_deg"])
+    dl = math.radians(p1["probe.longitude_deg"] - p0["probe.longitude_deg"])
+    hav = math.sin((f1 - f0) / 2) ** 2 + math.cos(f0) * math.cos(f1) * math.sin(dl / 2) ** 2
+    d = 2 * 6378137.0 * math.asin(math.sqrt(hav))
+    assert d > 100.0
+    assert float(probe[lh.index("drift [m]")]) == pytest.approx(d, rel=4e-3)
+    assert probe[lh.index("end")].startswith("ground impact at 251.2")
+    # No parachute: the loads section says so rather than showing an empty table.
+    assert "No parachute load metrics" in text
+    figs = [f for f in page.figures if f.get("class") == "body-panel"]
+    assert [f["data-body"] for f in figs] == ["probe"]
+    assert len(figs[0]["data-columns"].split(";")) == 1  # 251 s, events far apart: one axis
+
+
+def test_huygens_report_structure(huygens_report):
+    folder, path = huygens_report
+    text = path.read_text()
+    _self_contained(text)
+    page = _parse(text)
+    order = ["timeline", "loads", "landing", "loads-summary", "reference", "deployments",
+             "bodies"]
+    assert [s for s in page.sections if s in order] == order
+    events = _events_csv(folder)
+    deck_events = {e["name"] for e in decel_load(HUYGENS_SIMPLE).resolved()["events"]}
+    (timeline,) = page.tables["timeline"]
+    for (cls, cells), e in zip(timeline[1:], events):
+        assert (cls == "implicit") == (e["name"] not in deck_events), e["name"]
+    assert len(timeline) - 1 == len(events)
+    # Per-body panels: the probe first, with the early phase (the first-minute deployment
+    # sequence) as a second time axis ending after front_shield_release (32.5 s) and before
+    # stabiliser_deploy (900 s).
+    panels = [f for f in page.figures if f.get("class") == "body-panel"]
+    assert panels[0]["data-body"] == "probe"
+    assert panels[0]["data-rows"] == "altitude,speed,mach_qbar,load_factor,attitude"
+    cols = [tuple(map(float, c.split(","))) for c in panels[0]["data-columns"].split(";")]
+    assert len(cols) == 2
+    t_fs = next(float(e["time_s"]) for e in events if e["name"] == "front_shield_release")
+    t_stab = next(float(e["time_s"]) for e in events if e["name"] == "stabiliser_deploy")
+    assert cols[1][0] == 0.0 and t_fs < cols[1][1] < 0.1 * t_stab
+    assert cols[0][1] == pytest.approx(float(events[-1]["time_s"]))
+    # The simple model writes the canopies' own rows only at their events: no panel for them.
+    assert {f["data-body"] for f in panels} == {"probe", "front_shield"}
+
+
+def decel_load(path):
+    import decel
+
+    return decel.load(path)
+
+
+def test_deployment_windows_from_events(huygens_report):
+    """Each parachute's window runs from the event that deploys it to its full-open event,
+    10 % of that span before and as long again after (docs/report.md), read here from
+    events.csv and compared with the x range of the drawn figure."""
+    folder, path = huygens_report
+    events = _events_csv(folder)
+    page = _parse(path.read_text())
+    wins = {f["data-parachute"]: (float(f["data-t0"]), float(f["data-t1"]))
+            for f in page.figures if f.get("class") == "deploy"}
+    assert list(wins) == ["pilot", "main", "stabiliser"]
+    for chute, (t0, t1) in wins.items():
+        td = next(float(e["time_s"]) for e in events
+                  if f"deploy {chute}" in e["actions"].split("; "))
+        to = max(float(e["time_s"]) for e in events
+                 if re.fullmatch(rf"{chute}\.stage\d+_full_open", e["name"]))
+        assert t0 == pytest.approx(max(0.0, td - 0.1 * (to - td)), abs=1e-9)
+        assert t1 == pytest.approx(to + max(to - td, 0.5), abs=1e-9)
+    # The loads table has a column per parachute and the metrics summary.json gives.
+    summary = json.loads((folder / "summary.json").read_text())
+    (loads, *_) = page.tables["loads"]
+    head = loads[0][1]
+    assert head == ["quantity", "pilot", "main", "stabiliser"]
+    row = next(c for _, c in loads if c[0] == "snatch force [N]")
+    f = summary["metrics"]["main.snatch_force_N"]
+    t = summary["metrics"]["main.snatch_time_s"]
+    value, at = row[2].split(" N at t = ")
+    assert float(value) == pytest.approx(f, rel=1e-4)
+    assert float(at.rstrip(" s")) == pytest.approx(t, abs=1e-4)
+
+
+def test_null_metrics_show_na_with_reason(huygens_report, tmp_path):
+    from decel import report
+
+    folder, path = huygens_report
+    summary = json.loads((folder / "summary.json").read_text())
+    nulls = [k for k, v in summary["metrics"].items() if v is None]
+    assert "pilot.steady_descent_rate_m_s" in nulls  # released at 2.5 s, never steady
+
+    def cell(text, quantity, chute):
+        (loads, *_) = _parse(text).tables["loads"]
+        head = loads[0][1]
+        return next(c for _, c in loads if c[0] == quantity)[head.index(chute)]
+
+    assert cell(path.read_text(), "steady descent rate [m/s]", "pilot") == "n/a"
+    # A reason, in each form a summary may give one, is shown after the n/a.
+    why = "released at 2.5 s before reaching a steady descent"
+    for form in ("null_reasons", "metric_reasons", "inline"):
+        copy = tmp_path / form
+        shutil.copytree(folder, copy, ignore=shutil.ignore_patterns("report"))
+        s = json.loads(json.dumps(summary))
+        if form == "inline":
+            s["metrics"]["pilot.steady_descent_rate_m_s"] = {"value": None, "reason": why}
+        else:
+            s[form] = {"pilot.steady_descent_rate_m_s": why}
+        (copy / "summary.json").write_text(json.dumps(s))
+        text = report.run_report(str(copy), figures=False)
+        assert cell(text, "steady descent rate [m/s]", "pilot") == f"n/a — {why}"
+
+
+def test_hasi_reference_overlay(huygens_report):
+    folder, path = huygens_report
+    # The HASI descent rows: time after T0 > 0 (the entry rows are negative), altitude > 0
+    # (the 0 m row is the table's extrapolation), counted straight from the file.
+    n = 0
+    with open(HASI) as f:
+        for line in f:
+            if line.startswith("#") or line.startswith("altitude"):
+                continue
+            alt, t = (float(x) for x in line.split(",")[:2])
+            n += alt > 0 and t > 0
+    assert n > 1000
+    page = _parse(path.read_text())
+    (ref,) = [f for f in page.figures if f.get("class") == "reference"]
+    assert ref["data-points"] == str(n)
+    assert ref["data-history"] == "probe.altitude_m"
+    assert "HASI" in ref["data-label"]
+    probe = next(f for f in page.figures if f.get("data-body") == "probe")
+    assert probe["data-references"] == "1"
+    (table,) = page.tables["reference"]
+    head, row = table[0][1], table[1][1]
+    assert row[head.index("points")] == str(n)
+    assert 0 < int(row[head.index("compared")]) <= n
+
+
+def test_report_section_of_a_deck(tmp_path, decel_binary):
+    """A deck of one's own naming a CSV in km against a history column; a wrong key is a
+    located error, exit 2, nothing written."""
+    ref = tmp_path / "balloon.csv"
+    # A sounding of the drop (time, altitude in km), every 10 s, and one row filtered out.
+    ref.write_text("# test reference\ntime [s], height [km]\n" +
+                   "".join(f"{t}, {30.0 - 0.1 * t}\n" for t in range(0, 250, 10)) +
+                   "-5, 99\n")
+    deck = tmp_path / "drop.yaml"
+    body = (f"include: {FIRST_DROP}\nname: drop_with_reference\nreport:\n  reference:\n"
+            "    - {label: sounding, file: balloon.csv, x: time, y: height,\n"
+            "       history: probe.altitude_m, above: {time: 0 s}}\n")
+    deck.write_text(body)
+    out = tmp_path / "out"
+    subprocess.run([decel_binary, "run", str(deck), "-o", str(out), "-q"], check=True)
+    p = subprocess.run([decel_binary, "report", str(out)], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    page = _parse((out / "report" / "index.html").read_text())
+    (fig,) = [f for f in page.figures if f.get("class") == "reference"]
+    assert fig["data-points"] == "24"  # 0 s was not above 0 s, the -5 s row neither
+    (table,) = page.tables["reference"]
+    assert table[1][1][table[0][1].index("x range (SI)")] == "10 – 240"
+
+    deck.write_text(body.replace("y: height", "y: heigth"))
+    shutil.rmtree(out)
+    subprocess.run([decel_binary, "run", str(deck), "-o", str(out), "-q"], check=True)
+    p = subprocess.run([decel_binary, "report", str(out)], capture_output=True, text=True)
+    assert p.returncode == 2
+    # Line 5, at the value: "    - {label: sounding, file: balloon.csv, x: time, y: heigth,"
+    assert f"{deck}:5:56: error: report.reference[0].y: no column 'heigth'" in p.stderr
+    assert "did you mean 'height'" in p.stderr
+    assert not (out / "report").exists()
 
 
 def test_campaign_report(tmp_path):
@@ -149,11 +411,15 @@ def test_report_of_non_folder_fails(tmp_path, decel_binary):
     assert "neither a run folder" in p.stderr
 
 
-def test_run_report_renders_in_chromium(run_report, tmp_path):
+def test_run_report_renders_in_chromium(run_report, huygens_report, tmp_path):
     if not os.path.exists(CHROMIUM):
         pytest.skip("headless Chromium (/usr/bin/chromium) is not installed")
     dom = _render(run_report, tmp_path)
-    assert "Event timeline" in dom
+    assert "Sequence of events" in dom
+    dom = _render(huygens_report[1], tmp_path, screenshot=False)
+    page = _parse(dom)
+    assert page.sections[:2] == ["timeline", "loads"]
+    assert len([f for f in page.figures if f.get("class") == "deploy"]) == 3
 
 
 def test_histories_h5_needs_h5py(tmp_path):

@@ -11,6 +11,7 @@ Dragonfly EDL POST2 paper (Figs. 14-20).
 from __future__ import annotations
 
 import math
+from typing import List, Optional, Sequence, Tuple
 
 import matplotlib
 
@@ -45,6 +46,27 @@ def _finish(fig, source, path, title=None):
     if title:
         fig.suptitle(title, fontsize=11)
     fig.tight_layout(rect=(0, 0.025, 1, 0.97 if title else 1))
+    footer(fig, source)
+    if path:
+        fig.savefig(path, dpi=110)
+    return fig
+
+
+def _finish_fixed(fig, source, path, title=None, left=0.72, right=0.62, top=0.5, bottom=0.5,
+                  hspace=0.28, wspace=1.05):
+    """As _finish with fixed margins in inches instead of tight_layout (which costs more than
+    drawing the report's many-panel figures); hspace/wspace in inches between axes."""
+    w, h = fig.get_size_inches()
+    top += 0.3 if title else 0.0
+    axes = [a for a in fig.axes if a.get_subplotspec() is not None]
+    gs = axes[0].get_subplotspec().get_gridspec() if axes else None
+    nrows, ncols = gs.get_geometry() if gs else (1, 1)
+    cell_h = (h - top - bottom - hspace * (nrows - 1)) / max(nrows, 1)
+    cell_w = (w - left - right - wspace * (ncols - 1)) / max(ncols, 1)
+    fig.subplots_adjust(left=left / w, right=1 - right / w, top=1 - top / h, bottom=bottom / h,
+                        hspace=hspace / max(cell_h, 1e-3), wspace=wspace / max(cell_w, 1e-3))
+    if title:
+        fig.suptitle(title, fontsize=11, y=1 - 0.12 / h, va="top")
     footer(fig, source)
     if path:
         fig.savefig(path, dpi=110)
@@ -455,3 +477,290 @@ def sensitivity(groups, label, unit="", source=None, path=None, title=None):
     if len(methods) > 1 or methods[0]:
         ax.legend(fontsize=8)
     return _finish(fig, source, path, title or f"Sensitivity of {label} by dispersion group")
+
+
+# ------------------------------------------------------------------- design-review run figures
+# Used by decel.report for a run folder: events drawn once per axes (nearby events merged into
+# one label), one figure per body, one per deployment window, one per reference data set.
+
+#: Standard gravity [m/s²] (CGPM 1901): load factors are sensed acceleration / G0.
+G0 = 9.80665
+
+
+def early_window(event_times: Sequence[float], t_start: float, t_end: float,
+                 gap_factor: float = 5.0, pad_fraction: float = 0.1,
+                 max_fraction: float = 0.25) -> Optional[Tuple[float, float]]:
+    """The early phase of a run, (t_start, t1), or None when it needs no panel of its own.
+
+    The events (without the terminal one) are taken in time order, starting with the first;
+    the phase grows while the next event follows within ``gap_factor`` times the phase's length
+    (measured from ``t_start``, at least 1 % of the run). ``t1`` is the last event of the phase
+    plus ``pad_fraction`` of the phase's length; None if ``t1`` is beyond ``max_fraction`` of
+    the run (a linear axis over the whole run then shows the sequence well enough)."""
+    duration = float(t_end) - float(t_start)
+    ts = sorted(float(t) for t in event_times if t_start <= float(t) < t_end)
+    if not ts or duration <= 0.0:
+        return None
+    floor = 0.01 * duration
+    end = ts[0]
+    for t in ts[1:]:
+        if t - end > gap_factor * max(end - t_start, floor):
+            break
+        end = t
+    t1 = end + pad_fraction * max(end - t_start, floor)
+    if t1 - t_start > max_fraction * duration:
+        return None
+    return float(t_start), float(t1)
+
+
+def event_clusters(events: Sequence[Tuple[str, float, bool]], t0: float, t1: float,
+                   min_separation: float) -> List[Tuple[float, float, List[str], bool]]:
+    """Events (name, time, implicit) inside [t0, t1] grouped when consecutive ones are closer
+    than ``min_separation``: (first time, last time, names, all implicit) per group."""
+    inside = sorted((float(t), n, bool(imp)) for n, t, imp in events if t0 <= float(t) <= t1)
+    groups: List[Tuple[float, float, List[str], bool]] = []
+    for t, n, imp in inside:
+        if groups and t - groups[-1][1] < min_separation:
+            a, _, names, all_imp = groups[-1]
+            groups[-1] = (a, t, names + [n], all_imp and imp)
+        else:
+            groups.append((t, t, [n], imp))
+    return groups
+
+
+def _cluster_label(names: List[str], first: float, last: float) -> str:
+    if len(names) == 1:
+        return names[0]
+    if len(names) == 2:
+        return f"{names[0]}, {names[1]}"
+    return f"{len(names)} events {first:.4g}–{last:.4g} s"
+
+
+def draw_events(ax, events: Sequence[Tuple[str, float, bool]], label: bool = True) -> int:
+    """Vertical lines at the events inside the axes' time range, each drawn once; events closer
+    than 3 % of the range share one label. The deck's own events are dark, the implicit ones
+    (parachute line stretch, full open, ground impact) light. Returns the number of labels."""
+    t0, t1 = ax.get_xlim()
+    groups = event_clusters(events, t0, t1, 0.03 * (t1 - t0))
+    for first, last, names, implicit in groups:
+        color = "0.62" if implicit else "0.2"
+        for n, t, imp in events:
+            if first <= float(t) <= last:
+                ax.axvline(float(t), color="0.65" if imp else "0.3", lw=0.7,
+                           ls=":" if imp else "--", zorder=1)
+        if label:
+            left = first - t0 < 0.03 * (t1 - t0)  # no room left of the line: write right of it
+            ax.text(first, 0.985, (" " if left else "") + _cluster_label(names, first, last) +
+                    ("" if left else " "), transform=ax.get_xaxis_transform(), fontsize=6.5,
+                    color=color, va="top", ha="left" if left else "right", rotation=90,
+                    clip_on=True)
+    return len(groups) if label else 0
+
+
+def _finite_span(t, y):
+    ok = np.isfinite(y)
+    return (float(t[ok][0]), float(t[ok][-1]), int(ok.sum())) if ok.any() else None
+
+
+def body_rows(hist, body: str) -> List[str]:
+    """The panel rows a body has data for, in order: altitude, speed, mach_qbar, load_factor,
+    attitude."""
+    def has(q):
+        c = f"{body}.{q}"
+        return c in hist and np.isfinite(hist[c]).sum() >= 2
+
+    rows = []
+    if has("altitude_m"):
+        rows.append("altitude")
+    if has("speed_m_s") or has("airspeed_m_s"):
+        rows.append("speed")
+    if has("mach") or has("qbar_Pa"):
+        rows.append("mach_qbar")
+    if has("sensed_accel_m_s2"):
+        rows.append("load_factor")
+    if has("alpha_total_deg") or has("nadir_deg"):
+        rows.append("attitude")
+    return rows
+
+
+def body_panels(hist, body: str, columns: Sequence[Tuple[str, float, float]],
+                events: Sequence[Tuple[str, float, bool]] = (),
+                references: Sequence[dict] = (), source: Optional[str] = None,
+                path: Optional[str] = None, title: Optional[str] = None):
+    """One body's flight: a row per quantity (altitude, speed and airspeed, Mach with the
+    dynamic pressure on a second axis, load factor = sensed acceleration / G0, total angle of
+    attack and nadir angle) and a column per time window (``columns``: (title, t0, t1), e.g.
+    the whole flight and its early phase). Events are drawn once per axes and labelled on the
+    top row; legends list only the lines of their panel. ``references`` are dicts with keys
+    ``label``, ``row`` (a row name), ``x`` [s], ``y`` (in the row's plotted unit)."""
+    rows = body_rows(hist, body)
+    ncol = max(1, len(columns))
+    fig, axes = plt.subplots(len(rows), ncol, figsize=(5.6 * ncol, 1.95 * len(rows) + 0.7),
+                             squeeze=False)
+    t = hist.time
+
+    def col(q):
+        c = f"{body}.{q}"
+        return hist[c] if c in hist else None
+
+    for j, (ctitle, t0, t1) in enumerate(columns):
+        sel = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
+        ts = t[sel]
+        for i, row in enumerate(rows):
+            ax = axes[i][j]
+            handles = []
+            if row == "altitude":
+                handles += ax.plot(ts, col("altitude_m")[sel] / 1000.0, lw=1.3, color="C0",
+                                   label="altitude")
+                ax.set_ylabel("altitude [km]")
+            elif row == "speed":
+                for q, ls, lab in (("speed_m_s", "-", "speed (planet-relative)"),
+                                   ("airspeed_m_s", "--", "airspeed")):
+                    y = col(q)
+                    if y is not None and np.isfinite(y[sel]).any():
+                        handles += ax.plot(ts, y[sel], lw=1.2, ls=ls, label=lab)
+                ax.set_ylabel("speed [m/s]")
+            elif row == "mach_qbar":
+                m, q = col("mach"), col("qbar_Pa")
+                if m is not None and np.isfinite(m[sel]).any():
+                    handles += ax.plot(ts, m[sel], lw=1.2, color="C2", label="Mach")
+                ax.set_ylabel("Mach [-]")
+                if q is not None and np.isfinite(q[sel]).any():
+                    ax2 = ax.twinx()
+                    handles += ax2.plot(ts, q[sel], lw=1.0, color="C3", label="q (right)")
+                    ax2.set_ylabel("q [Pa]", fontsize=8)
+                    ax2.tick_params(labelsize=7)
+            elif row == "load_factor":
+                handles += ax.plot(ts, col("sensed_accel_m_s2")[sel] / G0, lw=1.1, color="C4",
+                                   label="sensed accel. / g₀")
+                ax.set_ylabel("load factor [g₀]")
+            elif row == "attitude":
+                for q, lab in (("alpha_total_deg", "total angle of attack"),
+                               ("nadir_deg", "nadir angle")):
+                    y = col(q)
+                    if y is not None and np.isfinite(y[sel]).any():
+                        handles += ax.plot(ts, y[sel], lw=1.0, label=lab)
+                ax.set_ylabel("angle [deg]")
+            for ref in references:
+                if ref.get("row") == row:
+                    rx, ry = np.asarray(ref["x"], float), np.asarray(ref["y"], float)
+                    k = (rx >= t0) & (rx <= t1)
+                    if k.any():
+                        handles += ax.plot(rx[k], ry[k], color="k", lw=2.4, alpha=0.35,
+                                           label=ref.get("label", "reference"), zorder=0)
+            ax.set_xlim(t0, t1)
+            ax.grid(alpha=0.3)
+            ax.tick_params(labelsize=7)
+            draw_events(ax, events, label=(i == 0))
+            if len(handles) > 1 or any(r.get("row") == row for r in references):
+                ax.legend(handles=handles, fontsize=6.5, loc="best")
+            if i == 0:
+                ax.set_title(ctitle, fontsize=9)
+            if i == len(rows) - 1:
+                ax.set_xlabel("time [s]")
+    return _finish_fixed(fig, _source_of(hist, source), path, title or body, bottom=0.55)
+
+
+def deployment_window(hist, parachute: str, t0: float, t1: float,
+                      force_columns: Sequence[str],
+                      events: Sequence[Tuple[str, float, bool]] = (),
+                      markers: Sequence[Tuple[str, float, float]] = (),
+                      drag_area_column: Optional[str] = None,
+                      qbar_column: Optional[str] = None, source: Optional[str] = None,
+                      path: Optional[str] = None, title: Optional[str] = None):
+    """One parachute's deployment, zoomed on [t0, t1]: the connector forces (riser thick, bridle
+    legs thin) with the load metrics as markers (``markers``: (label, time, force); the metrics
+    are taken at every integrator step, the lines only at history rows), and below the canopy's
+    drag area with the vehicle's dynamic pressure on a second axis."""
+    t = hist.time
+    sel = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
+    lower = (drag_area_column and drag_area_column in hist) or \
+            (qbar_column and qbar_column in hist)
+    fig, axes = plt.subplots(2 if lower else 1, 1, figsize=(7.4, 4.9 if lower else 2.9),
+                             sharex=True, squeeze=False)
+    ax = axes[0, 0]
+    fmax = max([float(np.nanmax(np.abs(hist[c][sel]))) for c in force_columns
+                if np.isfinite(hist[c][sel]).any()] +
+               [abs(f) for _, _, f in markers if f is not None] + [0.0])
+    kilo = fmax >= 5000.0
+    fs = 1e-3 if kilo else 1.0
+    for k, c in enumerate(force_columns):
+        riser = "riser" in c or k == 0
+        ax.plot(t[sel], hist[c][sel] * fs, lw=1.5 if riser else 0.8,
+                alpha=1.0 if riser else 0.8, label=split_column(c)[0] or c,
+                marker="." if sel.sum() < 40 else None, ms=3)
+    for k, (lab, tm, f) in enumerate(markers):
+        if tm is not None and f is not None and t0 <= tm <= t1:
+            ax.plot([tm], [f * fs], "v^sD"[k % 4], ms=7, mfc="none", mew=1.4,
+                    color=f"C{(k + 5) % 10}", label=f"{lab} {f:.4g} N at {tm:.4g} s")
+    ax.set_ylabel("force [kN]" if kilo else "force [N]")
+    ax.set_xlim(t0, t1)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=6.5, loc="upper right")
+    if lower:
+        ax = axes[1, 0]
+        handles = []
+        if drag_area_column and drag_area_column in hist:
+            handles += ax.plot(t[sel], hist[drag_area_column][sel], color="C1", lw=1.3,
+                               label="drag area")
+            ax.set_ylabel("drag area [m²]")
+        if qbar_column and qbar_column in hist:
+            ax2 = ax.twinx() if handles else ax
+            handles += ax2.plot(t[sel], hist[qbar_column][sel], color="C3", lw=1.0,
+                                label=f"q of {split_column(qbar_column)[0]}"
+                                      + (" (right)" if ax2 is not ax else ""))
+            ax2.set_ylabel("q [Pa]")
+        ax.set_xlim(t0, t1)
+        ax.grid(alpha=0.3)
+        ax.legend(handles=handles, fontsize=6.5, loc="upper right")
+    for i, a in enumerate(axes[:, 0]):
+        draw_events(a, events, label=(i == 0))
+    axes[-1, 0].set_xlabel("time [s]")
+    return _finish_fixed(fig, _source_of(hist, source), path,
+                         title or f"{parachute}: deployment {t0:.4g}–{t1:.4g} s", bottom=0.6,
+                         hspace=0.15)
+
+
+def reference_comparison(x_run, y_run, x_ref, y_ref, xlabel: str, ylabel: str,
+                         label: str = "reference", run_label: str = "run",
+                         diff_label: str = "run − reference",
+                         events: Sequence[Tuple[str, float, bool]] = (),
+                         source: Optional[str] = None, path: Optional[str] = None,
+                         title: Optional[str] = None):
+    """A run's curve with reference data over it, and below the difference run − reference at
+    the reference's abscissae (the run interpolated linearly; points outside the run's range
+    are left out)."""
+    x_run, y_run = np.asarray(x_run, float), np.asarray(y_run, float)
+    x_ref, y_ref = np.asarray(x_ref, float), np.asarray(y_ref, float)
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(7.4, 5.2), sharex=True,
+                                 gridspec_kw={"height_ratios": [2.2, 1]})
+    ax.plot(x_ref, y_ref, "k.", ms=2.2, label=f"{label} ({x_ref.size} points)")
+    ax.plot(x_run, y_run, color="C0", lw=1.4, label=run_label)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    d = reference_difference(x_run, y_run, x_ref, y_ref)
+    bx.plot(x_ref, d, color="C3", lw=1.0)
+    bx.axhline(0.0, color="0.5", lw=0.8)
+    bx.set_ylabel(diff_label)
+    bx.set_xlabel(xlabel)
+    bx.grid(alpha=0.3)
+    for a in (ax, bx):
+        draw_events(a, events, label=(a is ax))
+    return _finish(fig, source, path, title)
+
+
+def reference_difference(x_run, y_run, x_ref, y_ref) -> np.ndarray:
+    """run − reference at each reference abscissa: the run's finite samples (sorted by x)
+    interpolated linearly; NaN outside the run's range."""
+    x_run, y_run = np.asarray(x_run, float), np.asarray(y_run, float)
+    x_ref, y_ref = np.asarray(x_ref, float), np.asarray(y_ref, float)
+    ok = np.isfinite(x_run) & np.isfinite(y_run)
+    xs, ys = x_run[ok], y_run[ok]
+    order = np.argsort(xs, kind="stable")
+    xs, ys = xs[order], ys[order]
+    out = np.full(x_ref.shape, np.nan)
+    if xs.size >= 2:
+        inside = (x_ref >= xs[0]) & (x_ref <= xs[-1])
+        out[inside] = np.interp(x_ref[inside], xs, ys) - y_ref[inside]
+    return out
