@@ -123,3 +123,55 @@ def test_units_from_suffixes():
     assert decel.split_column("riser.slack") == ("riser", "slack", "")
     assert decel.axis_label("probe.speed_of_sound_m_s") == "speed of sound [m/s]"
     assert decel.axis_label("probe.gravity_m_s2") == "gravity [m/s²]"
+
+
+def test_early_window_takes_the_first_event_sequence():
+    # The Huygens sequence: T0 mortar to front-shield release within 32.5 s, then nothing
+    # until the stabiliser at 900 s, touchdown at 8790 s (terminal event left out).
+    ts = [0.0, 0.2, 1.4, 2.5, 3.17, 4.93, 32.5, 900.0, 900.53, 903.4]
+    t0, t1 = plots.early_window(ts, 0.0, 8790.0)
+    assert t0 == 0.0 and 32.5 < t1 < 900.0
+    # Two events spread over the run: a linear axis is enough.
+    assert plots.early_window([113.7], 0.0, 251.2) is None
+    assert plots.early_window([], 0.0, 100.0) is None
+    # The sequence ends at the first gap longer than 5x the time elapsed (floor 1 % of the run).
+    t0, t1 = plots.early_window([0.0, 20.0, 500.0], 0.0, 1000.0)
+    assert 20.0 < t1 < 500.0
+
+
+def test_event_clusters_merge_close_events_only():
+    ev = [("a", 0.0, False), ("a.line_stretch", 0.2, True), ("b", 5.0, False),
+          ("c", 50.0, True), ("late", 200.0, False)]
+    groups = plots.event_clusters(ev, 0.0, 100.0, 1.0)
+    assert [g[2] for g in groups] == [["a", "a.line_stretch"], ["b"], ["c"]]
+    assert [g[3] for g in groups] == [False, False, True]  # all-implicit only for c
+
+
+def test_reference_difference_of_a_shifted_line():
+    x = np.linspace(0.0, 10.0, 11)
+    xr = np.array([-1.0, 0.5, 2.25, 9.9, 12.0])
+    d = plots.reference_difference(x, 3.0 * x + 1.0, xr, 3.0 * xr - 0.5)
+    assert np.isnan(d[0]) and np.isnan(d[-1])  # outside the run
+    assert d[1:-1] == pytest.approx([1.5, 1.5, 1.5], abs=1e-12)
+
+
+def test_design_review_figures(first_drop, tmp_path):
+    events = [("ballast_drop", 113.66, False), ("probe.ground_impact", 251.2, True)]
+    fig = plots.body_panels(first_drop, "probe", [("whole flight", 0.0, 251.2),
+                                                  ("zoom", 100.0, 130.0)], events=events)
+    rows = plots.body_rows(first_drop, "probe")
+    assert rows[:2] == ["altitude", "speed"] and "load_factor" in rows
+    assert len([a for a in fig.axes if a.get_subplotspec().colspan.start == 1]) >= len(rows)
+    # Axes row by row (twin q axes after them): the zoom column's last row keeps its window.
+    assert fig.axes[len(rows) * 2 - 1].get_xlim() == (100.0, 130.0)
+    # Events labelled on the top row only, each column its own events.
+    labels = [[t.get_text().strip() for t in fig.axes[k].texts] for k in (0, 1, 2)]
+    assert labels == [["ballast_drop", "probe.ground_impact"], ["ballast_drop"], []]
+    _nonblank(fig, tmp_path / "b.png")
+    h = _synthetic_huygens()
+    fig = plots.deployment_window(h, "main", 1.5, 6.0, ["line0.force_N", "line1.force_N"],
+                                  events=[("main_deploy", 2.0, False)],
+                                  markers=[("snatch", 2.1, 7000.0)])
+    assert fig.axes[0].get_xlim() == (1.5, 6.0)
+    assert fig.axes[0].get_ylabel() == "force [kN]"  # 7 kN peak
+    _nonblank(fig, tmp_path / "d.png")

@@ -11,13 +11,14 @@ Dragonfly EDL POST2 paper (Figs. 14-20).
 from __future__ import annotations
 
 import math
-from typing import List, Optional, Sequence, Tuple
+from typing import List, Mapping, Optional, Sequence, Tuple, Union
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Circle, Ellipse, Polygon, Rectangle  # noqa: E402
 
 from .history import axis_label, split_column, unit_of  # noqa: E402
@@ -34,7 +35,7 @@ def _version():
         return "unknown"
 
 
-def footer(fig, source):
+def footer(fig: Figure, source: Optional[str]) -> None:
     """Writes ``Decel <version> · <source>`` at the bottom of the figure."""
     text = f"Decel {_version()}"
     if source:
@@ -87,8 +88,10 @@ def _source_of(hist, source):
     return source if source is not None else getattr(hist, "source", "")
 
 
-def history(hist, quantities=None, bodies=None, events=None, source=None, path=None, ncols=2,
-            title=None):
+def history(hist, quantities: Optional[Sequence[str]] = None,
+            bodies: Optional[Sequence[str]] = None, events: Optional[Sequence] = None,
+            source: Optional[str] = None, path: Optional[str] = None, ncols: int = 2,
+            title: Optional[str] = None) -> Figure:
     """Time histories, one panel per quantity (``"altitude_m"``, ``"speed_m_s"``...), one line
     per body, with event markers. ``events`` defaults to ``hist.events`` when present."""
     bodies = bodies or [b for b in hist.bodies if any(
@@ -123,7 +126,9 @@ def history(hist, quantities=None, bodies=None, events=None, source=None, path=N
     return _finish(fig, _source_of(hist, source), path, title)
 
 
-def altitude_velocity(hist, body, events=None, source=None, path=None, title=None):
+def altitude_velocity(hist, body: str, events: Optional[Sequence] = None,
+                      source: Optional[str] = None, path: Optional[str] = None,
+                      title: Optional[str] = None) -> Figure:
     """Altitude against planet-relative speed with the events marked (Dragonfly Fig. 9)."""
     if events is None:
         events = getattr(hist, "events", [])
@@ -142,7 +147,9 @@ def altitude_velocity(hist, body, events=None, source=None, path=None, title=Non
     return _finish(fig, _source_of(hist, source), path, title or f"{body}: altitude vs speed")
 
 
-def line_forces(hist, groups, events=None, source=None, path=None, title=None):
+def line_forces(hist, groups: Union[Sequence[str], Mapping[str, Sequence[str]]],
+                events: Optional[Sequence] = None, source: Optional[str] = None,
+                path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """Connector line forces against time (Huygens Fig. 9). ``groups`` is a list of columns
     (one panel) or a dict panel-title → columns (one panel each: pilot, main, stabilizer)."""
     if not isinstance(groups, dict):
@@ -163,7 +170,9 @@ def line_forces(hist, groups, events=None, source=None, path=None, title=None):
     return _finish(fig, _source_of(hist, source), path, title or "Line forces")
 
 
-def angle(hist, column, events=None, limit=None, source=None, path=None, title=None):
+def angle(hist, column: str, events: Optional[Sequence] = None,
+          limit: Optional[float] = None, source: Optional[str] = None,
+          path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """One angle against time (Huygens Fig. 10 pull angle), with an optional limit line."""
     if events is None:
         events = getattr(hist, "events", [])
@@ -179,13 +188,15 @@ def angle(hist, column, events=None, limit=None, source=None, path=None, title=N
     return _finish(fig, _source_of(hist, source), path, title)
 
 
-def pull_angle(hist, column, **kw):
+def pull_angle(hist, column: str, **kw) -> Figure:
     """Pull angle between the riser and the probe axis against time (Huygens Fig. 10)."""
     kw.setdefault("title", "Pull angle")
     return angle(hist, column, **kw)
 
 
-def slack_flags(hist, columns, events=None, source=None, path=None, title=None):
+def slack_flags(hist, columns: Sequence[str], events: Optional[Sequence] = None,
+                source: Optional[str] = None, path: Optional[str] = None,
+                title: Optional[str] = None) -> Figure:
     """Line slack flags (0 = in tension, 1 = slack) against time, one strip per line
     (Huygens Fig. 11)."""
     if events is None:
@@ -205,7 +216,9 @@ def slack_flags(hist, columns, events=None, source=None, path=None, title=None):
                    title or "Line slack state (0 tension, 1 slack)")
 
 
-def nadir_angle(runs, column, events=None, source=None, path=None, title=None):
+def nadir_angle(runs, column: str, events: Optional[Sequence] = None,
+                source: Optional[str] = None, path: Optional[str] = None,
+                title: Optional[str] = None) -> Figure:
     """Nadir (off-vertical) angle against time for several runs or models on one axes
     (Huygens Fig. 12). ``runs`` is a dict label → History (or a single History)."""
     if not isinstance(runs, dict):
@@ -240,8 +253,10 @@ def _common_grid(curves, points=1200):
     return grid, vals
 
 
-def force_envelope(cases, unit="N", quantity="force", source=None, path=None, title=None,
-                   show_cases=True):
+def force_envelope(cases: Sequence[Tuple[Sequence[float], Sequence[float]]], unit: str = "N",
+                   quantity: str = "force", source: Optional[str] = None,
+                   path: Optional[str] = None, title: Optional[str] = None,
+                   show_cases: bool = True) -> Figure:
     """Force time histories of many cases with their envelope (DCLDYN Fig. 6): every case in
     light grey, the min/max envelope and the median on a common time grid. ``cases`` is a list
     of (time [s], value) pairs."""
@@ -270,7 +285,8 @@ def force_envelope(cases, unit="N", quantity="force", source=None, path=None, ti
     return _finish(fig, source, path, title or "Force time histories")
 
 
-def sigma_margin(values, limit, kind="max", percentile=None):
+def sigma_margin(values: Sequence[float], limit: float, kind: str = "max",
+                 percentile: Optional[float] = None) -> float:
     """Standard deviations between the relevant percentile of ``values`` and a requirement
     limit, positive when the requirement is met (Dragonfly Figs. 15-17; the same definition
     as the campaign's summary.json): for an upper limit ``(limit - P_p) / σ``, for a lower
@@ -285,8 +301,10 @@ def sigma_margin(values, limit, kind="max", percentile=None):
     return (limit - p) / s if kind == "max" else (p - limit) / s
 
 
-def violin(metrics, label, unit="", requirement=None, kind="max", percentile=None, source=None,
-           path=None, title=None):
+def violin(metrics, label: str, unit: str = "", requirement: Optional[float] = None,
+           kind: str = "max", percentile: Optional[float] = None,
+           source: Optional[str] = None, path: Optional[str] = None,
+           title: Optional[str] = None) -> Figure:
     """Violin per scenario for one metric with the requirement line (red) and, above each
     violin, the σ margin of the percentile to the requirement (Dragonfly Figs. 15-17).
     ``metrics`` is a dict scenario → values (or one array); ``kind`` "max" for an upper
@@ -326,7 +344,8 @@ def violin(metrics, label, unit="", requirement=None, kind="max", percentile=Non
     return _finish(fig, source, path, title or f"{label}: {pct} (black), σ margin on top")
 
 
-def confidence_ellipse(x, y, confidence=0.95):
+def confidence_ellipse(x: Sequence[float], y: Sequence[float], confidence: float = 0.95
+                       ) -> Tuple[Tuple[float, float], float, float, float]:
     """(center, semi-major, semi-minor, clock angle [deg from +y toward +x]) of the
     ``confidence`` ellipse of normal points: semi-axes sqrt(-2 ln(1-p) λ_i) of the sample
     covariance (the χ² quantile with 2 degrees of freedom is exactly -2 ln(1-p))."""
@@ -352,8 +371,9 @@ def _in_region(x, y, box):
     return Path(box).contains_points(np.column_stack([x, y]))
 
 
-def footprint(points, unit="km", target=None, confidence=0.95, xlabel="east", ylabel="north",
-              source=None, path=None, title=None):
+def footprint(points, unit: str = "km", target=None, confidence: float = 0.95,
+              xlabel: str = "east", ylabel: str = "north", source: Optional[str] = None,
+              path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """Footprint scatter with the confidence ellipse per scenario and the target box or polygon
     (Dragonfly Fig. 18). ``points`` is a dict scenario → (x, y) (or one (x, y) pair) in a
     local frame; ``target`` is (xmin, xmax, ymin, ymax) or an (N, 2) polygon. The legend gives
@@ -388,8 +408,10 @@ def footprint(points, unit="km", target=None, confidence=0.95, xlabel="east", yl
     return _finish(fig, source, path, title or "Footprint")
 
 
-def meatball(x, y, radius, unit="m", target=(0.0, 0.0), rings=None, xlabel="east",
-             ylabel="north", source=None, path=None, title=None):
+def meatball(x: Sequence[float], y: Sequence[float], radius: float, unit: str = "m",
+             target: Tuple[float, float] = (0.0, 0.0), rings: Optional[Sequence[float]] = None,
+             xlabel: str = "east", ylabel: str = "north", source: Optional[str] = None,
+             path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """DCLDYN "meat ball" plot (Fig. 3): every landing point drawn as a translucent disk of the
     given radius (so dense regions darken), the target, and range rings about it with the
     percent of points inside each."""
@@ -419,7 +441,8 @@ def meatball(x, y, radius, unit="m", target=(0.0, 0.0), rings=None, xlabel="east
                    title or f"Landing points ({x.size} cases, disks of radius {radius:g} {unit})")
 
 
-def running_mean_ci(values, confidence=0.95):
+def running_mean_ci(values: Sequence[float], confidence: float = 0.95
+                    ) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(n, mean, lower, upper): running mean of the first n values and its normal-theory
     confidence interval mean ± z s/√n, n = 2..N."""
     v = np.asarray(values, float)
@@ -436,7 +459,9 @@ def running_mean_ci(values, confidence=0.95):
     return n[1:], mean[1:], (mean - half)[1:], (mean + half)[1:]
 
 
-def convergence(n, mean, lower, upper, label, unit="", source=None, path=None, title=None):
+def convergence(n, mean, lower, upper, label: str, unit: str = "",
+                source: Optional[str] = None, path: Optional[str] = None,
+                title: Optional[str] = None) -> Figure:
     """Mean and its confidence interval against the number of samples (Dragonfly Fig. 14)."""
     fig, ax = plt.subplots(figsize=(6.8, 3.8))
     n = np.asarray(n, float)
@@ -450,7 +475,8 @@ def convergence(n, mean, lower, upper, label, unit="", source=None, path=None, t
     return _finish(fig, source, path, title or f"Convergence of {label}")
 
 
-def sensitivity(groups, label, unit="", source=None, path=None, title=None):
+def sensitivity(groups: Mapping, label: str, unit: str = "", source: Optional[str] = None,
+                path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """Sensitivity bars by dispersion group (Dragonfly Figs. 19-20). ``groups`` is a dict
     group → value, or method → {group → value} for side-by-side bars (one-at-a-time and
     regression estimates, say)."""
@@ -586,7 +612,7 @@ def body_rows(hist, body: str) -> List[str]:
 def body_panels(hist, body: str, columns: Sequence[Tuple[str, float, float]],
                 events: Sequence[Tuple[str, float, bool]] = (),
                 references: Sequence[dict] = (), source: Optional[str] = None,
-                path: Optional[str] = None, title: Optional[str] = None):
+                path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """One body's flight: a row per quantity (altitude, speed and airspeed, Mach with the
     dynamic pressure on a second axis, load factor = sensed acceleration / G0, total angle of
     attack and nadir angle) and a column per time window (``columns``: (title, t0, t1), e.g.
@@ -667,7 +693,7 @@ def deployment_window(hist, parachute: str, t0: float, t1: float,
                       markers: Sequence[Tuple[str, float, float]] = (),
                       drag_area_column: Optional[str] = None,
                       qbar_column: Optional[str] = None, source: Optional[str] = None,
-                      path: Optional[str] = None, title: Optional[str] = None):
+                      path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """One parachute's deployment, zoomed on [t0, t1]: the connector forces (riser thick, bridle
     legs thin) with the load metrics as markers (``markers``: (label, time, force); the metrics
     are taken at every integrator step, the lines only at history rows), and below the canopy's
@@ -726,7 +752,7 @@ def reference_comparison(x_run, y_run, x_ref, y_ref, xlabel: str, ylabel: str,
                          diff_label: str = "run − reference",
                          events: Sequence[Tuple[str, float, bool]] = (),
                          source: Optional[str] = None, path: Optional[str] = None,
-                         title: Optional[str] = None):
+                         title: Optional[str] = None) -> Figure:
     """A run's curve with reference data over it, and below the difference run − reference at
     the reference's abscissae (the run interpolated linearly; points outside the run's range
     are left out)."""

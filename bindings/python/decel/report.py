@@ -19,7 +19,7 @@ import math
 import os
 import re
 import sys
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -832,8 +832,8 @@ def _landing_section(r, s: dict, bodies: List[str], primary: Optional[str]) -> s
     if not rows:
         return ""
     note = ("Final row of each body's history. Drift from the body's first row: north = "
-            "M(φ₀)·Δφ, east = N(φ₀)·cos φ₀·Δλ (local tangent plane of the start, M and N the "
-            "radii of curvature of the planet"
+            "M(φ₀)·Δφ, east = N(φ₀)·cos φ₀·Δλ (local tangent plane of the start, M and N "
+            "the radii of curvature of the planet"
             + (f", a = {_fmt(a)} m, f = {_fmt(f)}" if a else "") + ").")
     return ('<section id="landing"><h2>Landing and end state</h2>' + _table(
         ["body", "end", "speed [m/s]", "down [m/s]", "horizontal [m/s]", "latitude [deg]",
@@ -915,7 +915,7 @@ def _reference_section(r, refs: List[dict], events, src: str) -> str:
                                                               4),
                          f"{_fmt(d[j], 4)} at {_fmt(xr[j], 6)}"])
         else:
-            rows.append([_esc(ref["label"]), _esc(hy), str(xr.size), "0", "–", "–", "–", "–"])
+            rows.append([_esc(ref["label"]), _esc(hy), str(xr.size), "0"] + ["–"] * 4)
     unit_y = unit_of(refs[0]["history"])
     table = _table(["reference", "run column", "points", "compared", "x range (SI)",
                     f"mean run − ref [{unit_y or '-'}]", "RMS", "largest"], rows,
@@ -999,9 +999,9 @@ def _bodies_section(r, bodies: List[str], primary: Optional[str], events, refs: 
             continue
         prefs = []
         for ref in refs:
-            body, q, _ = split_column(ref["history"])
-            if body == b and ref["history_x"] == "time_s" and f"{q}_{split_column(ref['history'])[2]}".strip("_") in PANEL_ROW:
-                row, k = PANEL_ROW[f"{q}_{split_column(ref['history'])[2]}".strip("_")]
+            body, _, quantity = ref["history"].rpartition(".")
+            if body == b and ref["history_x"] == "time_s" and quantity in PANEL_ROW:
+                row, k = PANEL_ROW[quantity]
                 prefs.append({"label": ref["label"], "row": row, "x": ref["x_ref"],
                               "y": ref["y_ref"] * k})
         fig = plots.body_panels(r, b, cols, events=events, references=prefs, source=src,
@@ -1128,7 +1128,7 @@ def _target_box_m(manifest):
     return (e[0], e[1], n[0], n[1])
 
 
-def campaign_report(folder):
+def campaign_report(folder: str) -> str:
     from .campaign import load
 
     c = load(folder)
@@ -1260,7 +1260,7 @@ def campaign_report(folder):
     return _page(title, meta, sections, footer)
 
 
-def write_report(folder, output=None):
+def write_report(folder: Union[str, os.PathLike], output: Optional[str] = None) -> str:
     """Writes the report of a run or campaign folder; returns the path of index.html."""
     folder = os.fspath(folder)
     if os.path.exists(os.path.join(folder, "cases.csv")):
@@ -1280,7 +1280,7 @@ def write_report(folder, output=None):
     return path
 
 
-def main(argv=None):
+def main(argv: Optional[Sequence[str]] = None) -> int:
     ap = argparse.ArgumentParser(prog="decel report", description=__doc__.split("\n")[0])
     ap.add_argument("dir", help="run folder (decel run) or campaign folder (decel mc)")
     ap.add_argument("-o", "--output", help="report folder (default DIR/report)")
