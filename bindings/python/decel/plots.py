@@ -2,8 +2,9 @@
 
 Every function returns a matplotlib Figure (and saves it when ``path`` is given); axis labels
 carry units taken from the column suffixes; the footer names the deck/campaign (``source``) and
-the Decel version. Functions that need columns the engine does not write yet (connector line
-forces, slack flags, pull and nadir angles) take the column names as arguments.
+the Decel version. The Huygens figures take the connector columns (line forces, slack flags,
+pull and nadir angles) by name. The last section draws the run report's design-review figures
+(docs/report.md).
 
 References: Huygens multi-body POST2 paper (Figs. 9-12), DCLDYN overview (Figs. 3, 6),
 Dragonfly EDL POST2 paper (Figs. 14-20).

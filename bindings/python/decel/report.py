@@ -1,9 +1,10 @@
 """``python3 -m decel.report DIR [--output OUT]``: a review-ready HTML report of a run folder
 (history.csv, events.csv, summary.json) or a campaign folder (cases.csv, summary.json, ...),
 written to DIR/report/index.html. Self-contained: inline CSS, figures embedded as base64 PNG,
-no script, so it opens offline in any browser.
+no script, so it opens offline in any browser. docs/report.md describes every part.
 
-Exit status: 0 written, 2 DIR is neither a run nor a campaign folder.
+Exit status: 0 written, 2 DIR is neither a run nor a campaign folder, or the deck's `report:`
+section is wrong (nothing written).
 """
 from __future__ import annotations
 
@@ -563,17 +564,20 @@ def _run_bodies(r, summary: dict) -> List[str]:
     return names or [b for b in r.bodies if f"{b}.altitude_m" in r]
 
 
-def _parachutes(summary: dict) -> List[Tuple[str, Optional[str]]]:
+def _parachutes(summary: dict, event_actions: Sequence[Sequence[str]] = ()
+                ) -> List[Tuple[str, Optional[str]]]:
     """(name, vehicle) of each parachute: the resolved deck's `parachutes`, then any metric
-    prefix they do not name."""
+    prefix or `deploy X` action they do not name."""
     tree = (summary.get("resolved_inputs") or {}).get("deck") or {}
     out: List[Tuple[str, Optional[str]]] = []
     for p in tree.get("parachutes") or [] if isinstance(tree, dict) else []:
         if isinstance(p, dict) and p.get("name"):
             out.append((str(p["name"]), p.get("vehicle")))
-    for k in (summary.get("metrics") or {}):
-        n = k.split(".", 1)[0]
-        if "." in k and n not in [o[0] for o in out]:
+    names = [k.split(".", 1)[0] for k in (summary.get("metrics") or {}) if "." in k]
+    names += [a.strip()[len("deploy "):] for acts in event_actions for a in acts
+              if a.strip().startswith("deploy ")]
+    for n in names:
+        if n not in [o[0] for o in out]:
             out.append((n, None))
     return out
 
@@ -1038,7 +1042,7 @@ def run_report(folder: str, figures: bool = True) -> str:
     deck_file = _deck_file(s.get("deck", ""), folder)
     src = f"run {name} ({s.get('deck') or folder})"
     meta, version = _header_meta(r, s, folder, deck_file)
-    chutes = _parachutes(s)
+    chutes = _parachutes(s, r.event_actions)
     bodies = _run_bodies(r, s)
     primary = _primary_body(r, bodies, chutes)
     deck_events = _deck_event_names(s)
