@@ -962,11 +962,14 @@ def _deployment_section(r, s: dict, chutes: List[Tuple[str, Optional[str]]],
         x0, x1 = fig.axes[0].get_xlim()
         nrows = int(((r.time >= t0) & (r.time <= t1)).sum())
         sparse = nrows < 15
+        outside = [f"{lab} {_fmt(f, 5)} N at {_fmt_t(tm)} s" for lab, tm, f in markers
+                   if tm is not None and f is not None and not t0 <= tm <= t1]
         cap = (f"{c}: {t0:.4g}–{t1:.4g} s, from deployment to full open and as long again; "
                f"{nrows} history rows in the window"
                + (f" (output interval {_fmt(dt)} s: too coarse to resolve the opening — the "
                   "markers are the metrics, taken at every step; a finer output.interval "
-                  "draws the force history)" if sparse and dt else "") + ".")
+                  "draws the force history)" if sparse and dt else "") + "."
+               + (f" Outside the window: {'; '.join(outside)}." if outside else ""))
         figs.append(_figure(fig, cap, attrs={"class": "deploy", "data-parachute": c,
                                              "data-t0": repr(float(x0)),
                                              "data-t1": repr(float(x1)),
