@@ -746,9 +746,12 @@ def _loads_section(r, s: dict, chutes: List[str]) -> str:
                          and re.fullmatch(r"stage\d+_peak_force_N", k.split(".", 1)[1])},
                         key=lambda x: int(re.findall(r"\d+", x)[0]))
         for st in stages:
+            tkey = next((k for k in (st[:-2] + "_time_s", st[:-len("_force_N")] + "_time_s")
+                         if any(f"{c}.{k}" in metrics for c in chutes)), None)
             rows.append([_esc(f"stage {st[5:].split('_')[0]} peak force [N]")] +
-                        [_metric_cell(metrics, reasons, f"{c}.{st}", "N") for c in chutes])
-            used.add(st)
+                        [_metric_cell(metrics, reasons, f"{c}.{st}", "N",
+                                      f"{c}.{tkey}" if tkey else None) for c in chutes])
+            used |= {st} | ({tkey} if tkey else set())
         extra = sorted({k.split(".", 1)[1] for k in metrics if "." in k
                         and k.split(".", 1)[0] in chutes} - used)
         for key in extra:
