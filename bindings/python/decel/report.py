@@ -503,6 +503,7 @@ def load_references(summary: dict, deck_file: Optional[str], hist) -> List[dict]
         x, y = x[ok], y[ok]
         order = np.argsort(x, kind="stable")
         out.append({"label": str(r.get("label", os.path.basename(full))), "file": full,
+                    "file_as_written": fpath,
                     "x": str(r["x"]), "y": str(r["y"]), "history": hy, "history_x": hx,
                     "x_ref": x[order], "y_ref": y[order]})
     return out
@@ -909,7 +910,7 @@ def _reference_section(r, refs: List[dict], events, src: str) -> str:
         ax = fig.axes[0]
         npts = max(len(l.get_xdata()) for l in ax.get_lines()
                    if l.get_label().startswith(ref["label"]))
-        figs.append(_figure(fig, f"{hy} against {ref['label']} ({ref['file']}: columns "
+        figs.append(_figure(fig, f"{hy} against {ref['label']} ({ref['file_as_written']}: columns "
                                  f"{ref['x']}, {ref['y']}); below, run − reference at the "
                                  "reference points.",
                             attrs={"class": "reference", "data-label": ref["label"],
@@ -951,6 +952,11 @@ def _deployment_section(r, s: dict, chutes: List[Tuple[str, Optional[str]]],
                   if split_column(col)[1] == "force" and split_column(col)[2] == "N"
                   and split_column(col)[0].startswith(c + "_")]
         forces.sort(key=lambda col: (0 if "riser" in col else 1, col))
+        inside = (r.time >= t0) & (r.time <= t1)
+        # Columns that are zero throughout the window (the simple model's bridle legs) say
+        # nothing: left out.
+        forces = [col for col in forces
+                  if np.nan_to_num(np.abs(r[col][inside])).max(initial=0.0) > 0.0]
         markers = []
         for lab, key, tkey in (("snatch", "snatch_force_N", "snatch_time_s"),
                                ("peak opening", "peak_opening_force_N", "peak_opening_time_s")):
