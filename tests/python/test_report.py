@@ -280,9 +280,9 @@ def test_deployment_windows_from_events(huygens_report):
     (loads, *_) = page.tables["loads"]
     head = loads[0][1]
     assert head == ["quantity", "pilot", "main", "stabiliser"]
-    row = next(c for _, c in loads if c[0] == "snatch force [N]")
-    f = summary["metrics"]["main.snatch_force_N"]
-    t = summary["metrics"]["main.snatch_time_s"]
+    row = next(c for _, c in loads if c[0] == "peak opening force [N]")
+    f = summary["metrics"]["main.peak_opening_force_N"]
+    t = summary["metrics"]["main.peak_opening_time_s"]
     value, at = row[2].split(" N at t = ")
     assert float(value) == pytest.approx(f, rel=1e-4)
     assert float(at.rstrip(" s")) == pytest.approx(t, abs=1e-4)
@@ -301,20 +301,18 @@ def test_null_metrics_show_na_with_reason(huygens_report, tmp_path):
         head = loads[0][1]
         return next(c for _, c in loads if c[0] == quantity)[head.index(chute)]
 
-    assert cell(path.read_text(), "steady descent rate [m/s]", "pilot") == "n/a"
-    # A reason, in each form a summary may give one, is shown after the n/a.
-    why = "released at 2.5 s before reaching a steady descent"
-    for form in ("null_reasons", "metric_reasons", "inline"):
-        copy = tmp_path / form
-        shutil.copytree(folder, copy, ignore=shutil.ignore_patterns("report"))
-        s = json.loads(json.dumps(summary))
-        if form == "inline":
-            s["metrics"]["pilot.steady_descent_rate_m_s"] = {"value": None, "reason": why}
-        else:
-            s[form] = {"pilot.steady_descent_rate_m_s": why}
-        (copy / "summary.json").write_text(json.dumps(s))
-        text = report.run_report(str(copy), figures=False)
-        assert cell(text, "steady descent rate [m/s]", "pilot") == f"n/a — {why}"
+    # The reason summary.json gives (metric_null_reasons) is shown after the n/a.
+    why = summary["metric_null_reasons"]["pilot.steady_descent_rate_m_s"]
+    assert "released" in why
+    assert cell(path.read_text(), "steady descent rate [m/s]", "pilot") == f"n/a — {why}"
+    # Without a reason (a summary of an older version), a bare n/a.
+    copy = tmp_path / "no_reasons"
+    shutil.copytree(folder, copy, ignore=shutil.ignore_patterns("report"))
+    s = json.loads(json.dumps(summary))
+    del s["metric_null_reasons"]
+    (copy / "summary.json").write_text(json.dumps(s))
+    text = report.run_report(str(copy), figures=False)
+    assert cell(text, "steady descent rate [m/s]", "pilot") == "n/a"
 
 
 def test_hasi_reference_overlay(huygens_report):

@@ -511,20 +511,12 @@ def load_references(summary: dict, deck_file: Optional[str], hist) -> List[dict]
 
 # --- summary.json metrics -------------------------------------------------------------------
 def _null_reasons(summary: dict) -> Dict[str, str]:
-    """Why a metric is null, from whichever form summary.json gives: a `metric_reasons`,
-    `null_reasons` or `reasons` map next to `metrics` (also inside it), or a metric written as
-    {value, reason}."""
-    out: Dict[str, str] = {}
-    metrics = summary.get("metrics") or {}
-    for key in ("metric_reasons", "null_reasons", "reasons"):
-        for src in (summary.get(key), metrics.get(key) if isinstance(metrics, dict) else None):
-            if isinstance(src, dict):
-                out.update({k: str(v) for k, v in src.items() if v is not None})
-    if isinstance(metrics, dict):
-        for k, v in metrics.items():
-            if isinstance(v, dict) and v.get("reason"):
-                out[k] = str(v["reason"])
-    return out
+    """Why each null metric is null: summary.json's `metric_null_reasons` (docs/outputs.md
+    "Parachute metrics")."""
+    src = summary.get("metric_null_reasons")
+    if not isinstance(src, dict):
+        return {}
+    return {k: str(v) for k, v in src.items() if v is not None}
 
 
 def _metric_value(metrics: dict, key: str):
@@ -725,8 +717,6 @@ def _timeline_section(r, primary: Optional[str], deck_events: Optional[set]) -> 
 
 def _loads_section(r, s: dict, chutes: List[str]) -> str:
     metrics = s.get("metrics") or {}
-    metrics = {k: v for k, v in metrics.items() if k not in
-               ("metric_reasons", "null_reasons", "reasons")}
     reasons = _null_reasons(s)
     parts = ['<section id="loads"><h2>Loads</h2>']
     if chutes and any(k.startswith(c + ".") for c in chutes for k in metrics):
@@ -744,12 +734,13 @@ def _loads_section(r, s: dict, chutes: List[str]) -> str:
                                       f"{c}.{tkey}" if tkey else None) for c in chutes])
             used |= {key} | ({tkey} if tkey else set())
         stages = sorted({k.split(".", 1)[1] for k in metrics if "." in k
-                         and re.fullmatch(r"stage\d+_peak_force_N", k.split(".", 1)[1])},
-                        key=lambda x: int(re.findall(r"\d+", x)[0]))
+                         and re.fullmatch(r"stage\d+_(opening|peak)_force_N", k.split(".", 1)[1])},
+                        key=lambda x: (int(re.findall(r"\d+", x)[0]), "peak" in x))
         for st in stages:
             tkey = next((k for k in (st[:-2] + "_time_s", st[:-len("_force_N")] + "_time_s")
                          if any(f"{c}.{k}" in metrics for c in chutes)), None)
-            rows.append([_esc(f"stage {st[5:].split('_')[0]} peak force [N]")] +
+            kind = "opening" if "_opening_" in st else "peak"
+            rows.append([_esc(f"stage {st[5:].split('_')[0]} {kind} force [N]")] +
                         [_metric_cell(metrics, reasons, f"{c}.{st}", "N",
                                       f"{c}.{tkey}" if tkey else None) for c in chutes])
             used |= {st} | ({tkey} if tkey else set())
