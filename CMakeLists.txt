@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 option(DECEL_BENCH "Build the benchmarks in bench/" OFF)
 option(DECEL_TESTS "Build the tests" ON)
@@ -30,18 +31,22 @@ if(DECEL_WERROR)
 endif()
 
 # One static library per layer (docs/architecture: nothing lower includes anything higher).
+# Each is also decel::<layer> (the name it has in an install's CMake package, docs/install.md).
 function(decel_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/decel/${name}/*.cc)
+  set(inc $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   if(srcs)
     add_library(decel_${name} STATIC ${srcs})
-    target_include_directories(decel_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
-    target_link_libraries(decel_${name} PUBLIC ${L_DEPS} PRIVATE decel_warnings)
+    target_include_directories(decel_${name} PUBLIC ${inc})
+    target_link_libraries(decel_${name} PUBLIC ${L_DEPS} PRIVATE $<BUILD_INTERFACE:decel_warnings>)
   else()
     add_library(decel_${name} INTERFACE)
-    target_include_directories(decel_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src)
+    target_include_directories(decel_${name} INTERFACE ${inc})
     target_link_libraries(decel_${name} INTERFACE ${L_DEPS})
   endif()
+  set_target_properties(decel_${name} PROPERTIES EXPORT_NAME ${name})
+  add_library(decel::${name} ALIAS decel_${name})
 endfunction()
 
 decel_layer(core DEPS Eigen3::Eigen fmt::fmt)
@@ -73,9 +78,10 @@ endif()
 option(DECEL_HDF5 "Campaign histories in HDF5 (libhdf5-dev)" ${HDF5_FOUND})
 if(DECEL_HDF5)
   find_package(HDF5 REQUIRED COMPONENTS C)
-  target_include_directories(decel_io SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-  target_link_libraries(decel_io PUBLIC ${HDF5_C_LIBRARIES})
-  target_compile_definitions(decel_io PUBLIC DECEL_HAVE_HDF5=1 ${HDF5_C_DEFINITIONS})
+  # FindHDF5's imported target (include folders, definitions, libraries): an install's
+  # package finds it again (cmake/decelConfig.cmake.in) instead of recording this machine's paths.
+  target_link_libraries(decel_io PUBLIC HDF5::HDF5)
+  target_compile_definitions(decel_io PUBLIC DECEL_HAVE_HDF5=1)
 endif()
 find_package(MPI QUIET COMPONENTS CXX)
 option(DECEL_MPI "decel mc across MPI ranks (OpenMPI)" ${MPI_CXX_FOUND})
@@ -91,6 +97,40 @@ if(DECEL_MPI)
   target_link_libraries(decel PRIVATE MPI::MPI_CXX)
   target_compile_definitions(decel PRIVATE DECEL_HAVE_MPI=1)
 endif()
+
+# Everything a program that uses the engine needs: decel::decel (the top layer and, through it,
+# every lower one and the third-party libraries).
+add_library(decel_all INTERFACE)
+target_link_libraries(decel_all INTERFACE decel_io)
+set_target_properties(decel_all PROPERTIES EXPORT_NAME decel)
+add_library(decel::decel ALIAS decel_all)
+set_target_properties(decel PROPERTIES EXPORT_NAME cli)
+
+# cmake --install: the command, the layer libraries, the public headers (decel/<layer>/*.h)
+# and the CMake package (find_package(decel CONFIG) → decel::decel, decel::cli). docs/install.md.
+set(DECEL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/decel)
+set(decel_layers core env aero dynamics decelerator events sim mc io)
+list(TRANSFORM decel_layers PREPEND decel_ OUTPUT_VARIABLE decel_layer_targets)
+install(TARGETS decel ${decel_layer_targets} decel_all EXPORT decelTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/src/decel DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")
+install(EXPORT decelTargets NAMESPACE decel:: DESTINATION ${DECEL_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+set(DECEL_WITH_SUNDIALS OFF)
+if(TARGET SUNDIALS::cvode)
+  set(DECEL_WITH_SUNDIALS ON)
+endif()
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/decelConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/cmake/decelConfig.cmake INSTALL_DESTINATION ${DECEL_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_BINDIR)
+# 0.x: a minor version may change the API.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/decelConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/cmake/decelConfig.cmake
+  ${CMAKE_BINARY_DIR}/cmake/decelConfigVersion.cmake DESTINATION ${DECEL_CMAKE_DIR})
 
 if(DECEL_TESTS)
   enable_testing()
@@ -133,4 +173,17 @@ endif()
 # The Python package (pybind11), when its folder and pybind11 are present.
 if(EXISTS ${CMAKE_SOURCE_DIR}/bindings/python/CMakeLists.txt)
   add_subdirectory(bindings/python)
+endif()
+
+# Install into a prefix under the build folder, build a program against it with
+# find_package(decel), run it, and use the installed command and Python package
+# (tests/install/install_consumer.cmake).
+if(DECEL_TESTS)
+  add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test -DCONFIG=$<CONFIG>
+    -DCXX=${CMAKE_CXX_COMPILER} -DGENERATOR=${CMAKE_GENERATOR}
+    -DPYTHON=${DECEL_TEST_PYTHON} -DPYTHON_INSTALL_DIR=${DECEL_PYTHON_INSTALL_DIR}
+    -P ${CMAKE_SOURCE_DIR}/tests/install/install_consumer.cmake)
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
 endif()

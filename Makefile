@@ -10,12 +10,11 @@ BUILD ?= build/release
 deps:
 	@bash scripts/install-deps.sh
 
-# The build registers the Python package (and Debian's numpy/matplotlib, for a python3 first on
-# PATH that is not Debian's) in the user site-packages, so `python3 -c "import decel"` works.
+# The build writes only into $(BUILD): the Python package is build/release/python/decel
+# (PYTHONPATH=$(BUILD)/python), `cmake --install` puts everything under a prefix (docs/install.md).
 build: deps
 	@cmake --preset release >/dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
-	@/usr/bin/python3 -c 'import os,site; p=site.getusersitepackages(); os.makedirs(p,exist_ok=True); open(os.path.join(p,"decel.pth"),"w").write(os.path.abspath("$(BUILD)/python")+"\n/usr/lib/python3/dist-packages\n")'
 
 demo: build
 	@bash scripts/demo.sh

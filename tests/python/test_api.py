@@ -1,4 +1,4 @@
-"""decel.load / load_dict / run: round trips, units, ownership, errors."""
+"""decel.load / load_dict / load_text / run: round trips, units, ownership, errors."""
 import gc
 import math
 import threading
@@ -106,12 +106,28 @@ def test_dict_free_fall_against_analytic():
     assert r["ball.v_down_m_s"][-1] == pytest.approx(g_eff * 3.0, rel=0.003)
 
 
-def test_yaml_text_and_run_convenience():
+def test_yaml_text_and_run_convenience(tmp_path):
     text = FIRST_DROP.read_text()
-    r = decel.run(text)
+    r = decel.run(text=text, base_dir=FIRST_DROP.parent)
     assert r.status == "terminated"
-    r2 = decel.run(str(FIRST_DROP))
-    np.testing.assert_array_equal(r.data, r2.data)  # deterministic
+    for other in (decel.run(path=FIRST_DROP), decel.run(str(FIRST_DROP)), decel.run(FIRST_DROP),
+                  decel.run(decel.load_text(text)), decel.load_text(text).run()):
+        np.testing.assert_array_equal(r.data, other.data)  # deterministic, one deck
+    # A str given positionally is a path, never guessed to be text: YAML text there is a file
+    # that does not exist.
+    with pytest.raises(decel.DeckError):
+        decel.run(text)
+    # Exactly one deck.
+    with pytest.raises(TypeError):
+        decel.run()
+    with pytest.raises(TypeError):
+        decel.run(path=FIRST_DROP, text=text)
+    with pytest.raises(TypeError):
+        decel.run(3)
+    # Text diagnostics name the text's name.
+    with pytest.raises(decel.DeckError) as ei:
+        decel.load_text(text.replace("mass: 25 kg", "mass: 25"), name="mine.yaml")
+    assert ei.value.diagnostics[0]["file"] == "mine.yaml"
 
 
 def test_bad_deck_diagnostics(tmp_path):

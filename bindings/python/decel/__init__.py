@@ -1,36 +1,44 @@
 """Decel from Python: load and validate decks, run them, read outputs, plot, report.
 
     import decel
-    deck = decel.load("examples/first_drop.yaml")   # or decel.load_dict({...})
+    deck = decel.load("examples/first_drop.yaml")   # or load_dict({...}) / load_text("...")
     result = deck.run()                              # the GIL is released while it runs
     result["probe.altitude_m"], result.units("probe.altitude_m"), result.events
+    decel.run(path="deck.yaml"), decel.run(text="name: ...")   # load + run
 
-See docs/python.md.
+Modules: ``history`` (columns and units) < ``campaign`` (``decel mc`` folders) < ``report``;
+``plots`` (matplotlib) is imported only by ``report`` and by the user. See docs/python.md.
 """
 from __future__ import annotations
 
 import json
 import os
+from collections.abc import Mapping, Sequence
+from typing import Any, Union
+
+import numpy as np
+import numpy.typing as npt
 
 from .history import Event, History, axis_label, read_events_csv, read_history_csv, split_column
 from .history import unit_of
 
-try:
-    from . import _build_info
+#: A deck file path.
+PathLike = Union[str, "os.PathLike[str]"]
 
-    __version__ = _build_info.VERSION
+try:
+    from ._build_info import VERSION as __version__
 except ImportError:  # running from the source tree
-    _build_info = None
     __version__ = "unknown"
 
+_decel_error: ImportError | None = None
 try:
     from . import _decel
 except ImportError as e:  # built without pybind11: reading outputs, plots, reports still work
-    _decel = None
+    _decel = None  # type: ignore[assignment]
     _decel_error = e
 
-__all__ = ["DeckError", "Deck", "Result", "History", "Event", "load", "load_dict", "run",
-           "read_run", "split_column", "unit_of", "axis_label", "__version__"]
+__all__ = ["DeckError", "Deck", "Result", "History", "Event", "load", "load_dict", "load_text",
+           "run", "read_run", "split_column", "unit_of", "axis_label", "__version__"]
 
 
 class DeckError(Exception):
@@ -38,17 +46,17 @@ class DeckError(Exception):
     column, path, message; ``str()`` gives the same ``FILE:LINE:COL: error: path: message``
     lines the command prints."""
 
-    def __init__(self, diagnostics):
-        self.diagnostics = [{k: d[k] for k in ("file", "line", "column", "path", "message")}
-                            for d in diagnostics]
+    def __init__(self, diagnostics: Sequence[Mapping[str, Any]]) -> None:
+        keys = ("file", "line", "column", "path", "message")
+        self.diagnostics: list[dict[str, Any]] = [{k: d[k] for k in keys} for d in diagnostics]
         self._lines = [d["text"] for d in diagnostics]
         super().__init__("\n".join(self._lines))
 
-    def __str__(self):
+    def __str__(self) -> str:
         return "\n".join(self._lines)
 
 
-def _engine():
+def _engine() -> Any:
     if _decel is None:
         raise ImportError("decel was built without its C++ module (pybind11 missing): "
                           f"{_decel_error}")
@@ -59,36 +67,58 @@ class Deck:
     """A validated, compiled deck. Immutable; ``run()`` may be called many times and from
     several threads."""
 
-    def __init__(self, impl, text=None):
+    def __init__(self, impl: Any, text: str | None = None) -> None:
         self._impl = impl
         self.text = text  #: YAML/JSON text the deck was compiled from (None for a file)
 
-    name = property(lambda self: self._impl.name, doc="Run name (deck ``name:``).")
-    path = property(lambda self: self._impl.path, doc="Deck file path ('' for text).")
-    end_time = property(lambda self: self._impl.end_time, doc="End time [s].")
-    bodies = property(lambda self: list(self._impl.bodies), doc="Body names in deck order.")
-    event_names = property(lambda self: list(self._impl.event_names),
-                           doc="Event names, including the implicit ground-impact events.")
+    @property
+    def name(self) -> str:
+        """Run name (deck ``name:``)."""
+        return str(self._impl.name)
 
-    def resolved(self):
+    @property
+    def path(self) -> str:
+        """Deck file path ('' for text)."""
+        return str(self._impl.path)
+
+    @property
+    def end_time(self) -> float:
+        """End time [s]."""
+        return float(self._impl.end_time)
+
+    @property
+    def bodies(self) -> list[str]:
+        """Body names in deck order."""
+        return list(self._impl.bodies)
+
+    @property
+    def event_names(self) -> list[str]:
+        """Event names, including the implicit ground-impact events."""
+        return list(self._impl.event_names)
+
+    def resolved(self) -> dict[str, Any]:
         """The deck tree after includes (every scalar as written, units included)."""
-        return json.loads(self._impl.resolved_json())
+        tree: dict[str, Any] = json.loads(self._impl.resolved_json())
+        return tree
 
-    def run(self):
+    def run(self) -> Result:
         """Runs the deck to its end; returns a Result (never raises for a numerical failure:
         ``result.status == "failed"`` and ``result.reason`` says why)."""
         out = self._impl.run()
         return Result._from_engine(out, self)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"<decel.Deck {self.name!r} bodies={self.bodies}>"
 
 
 class Result(History):
     """A run: status, reason, events, summary and the history (see History)."""
 
-    def __init__(self, columns, data, status, reason, events, summary, deck=None, source="",
-                 actions=None):
+    _engine_output: Any = None  # the C++ result of an in-memory run (keeps the model alive)
+
+    def __init__(self, columns: Sequence[str], data: npt.ArrayLike, status: str, reason: str,
+                 events: list[Event], summary: dict[str, Any], deck: Deck | None = None,
+                 source: str = "", actions: list[list[str]] | None = None) -> None:
         super().__init__(columns, data, source=source)
         self.status = status  #: "completed", "terminated" or "failed"
         self.reason = reason  #: why the run ended
@@ -98,7 +128,7 @@ class Result(History):
         self.deck = deck  #: the Deck (None for a run read from a folder)
 
     @classmethod
-    def _from_engine(cls, out, deck):
+    def _from_engine(cls, out: Any, deck: Deck) -> Result:
         evs = [Event(n, t, trig) for (n, t, trig, _a) in out.events]
         acts = [list(a) for (_n, _t, _tr, a) in out.events]
         r = cls(out.columns, out.take_history(), out.status, out.reason, evs,
@@ -108,20 +138,21 @@ class Result(History):
         return r
 
     @property
-    def name(self):
-        return self.summary.get("name", "")
+    def name(self) -> str:
+        """Run name (from the summary)."""
+        return str(self.summary.get("name", ""))
 
     @property
-    def final_time(self):
+    def final_time(self) -> float:
         """Final time [s]."""
-        return self.summary.get("final_time_s", float(self.time[-1]) if len(self) else 0.0)
+        return float(self.summary.get("final_time_s", self.time[-1] if len(self) else 0.0))
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return (f"<decel.Result {self.name!r} {self.status} at t = {self.final_time:.6g} s, "
                 f"{len(self)} rows x {len(self.columns)} columns>")
 
 
-def load(path):
+def load(path: PathLike) -> Deck:
     """Loads and validates a deck file; raises DeckError with every problem found."""
     impl, diags = _engine().compile_file(os.fspath(path))
     if impl is None:
@@ -129,46 +160,63 @@ def load(path):
     return Deck(impl)
 
 
-def _plain(o):
+def _plain(o: Any) -> Any:
     """JSON encoder fallback for numpy scalars and arrays in deck dicts."""
     if hasattr(o, "tolist"):
         return o.tolist()
     raise TypeError(f"cannot put a {type(o).__name__} in a deck")
 
 
-def load_dict(deck, name="<dict>", base_dir=None):
-    """Loads a deck from a Python dict (as the YAML would read: ``{"mass": "25 kg", ...}``) or
-    from YAML text. Relative paths in the deck resolve against ``base_dir`` (default: the
-    current folder). Raises DeckError; for a dict, line numbers refer to ``deck.text``."""
-    if isinstance(deck, str):
-        text = deck
-        if name == "<dict>":
-            name = "<text>"
-    else:
-        text = json.dumps(deck, indent=2, default=_plain) + "\n"
+def load_text(text: str, name: str = "<text>", base_dir: PathLike | None = None) -> Deck:
+    """Loads a deck from YAML (or JSON) text; ``name`` stands for the file in diagnostics and
+    relative paths in the deck resolve against ``base_dir`` (default: the current folder).
+    Raises DeckError."""
     impl, diags = _engine().compile_text(text, name, os.fspath(base_dir or os.getcwd()))
     if impl is None:
         raise DeckError(diags)
     return Deck(impl, text=text)
 
 
-def run(deck):
-    """Runs a deck given as a path, a dict, YAML text or a Deck; returns a Result."""
+def load_dict(deck: Mapping[str, Any] | str, name: str = "<dict>",
+              base_dir: PathLike | None = None) -> Deck:
+    """Loads a deck from a Python dict (as the YAML would read: ``{"mass": "25 kg", ...}``);
+    line numbers in a DeckError refer to ``deck.text``, the JSON the dict was written as. A str
+    is YAML text, as for load_text. Relative paths resolve against ``base_dir``."""
+    if isinstance(deck, str):
+        return load_text(deck, "<text>" if name == "<dict>" else name, base_dir)
+    text = json.dumps(deck, indent=2, default=_plain) + "\n"
+    return load_text(text, name, base_dir)
+
+
+def run(deck: Deck | Mapping[str, Any] | PathLike | None = None, *, path: PathLike | None = None,
+        text: str | None = None, base_dir: PathLike | None = None) -> Result:
+    """Loads and runs one deck; returns a Result. Give exactly one of: ``deck``, a Deck, a
+    dict or a deck file path (a str here is always a path); ``path=``, a deck file;
+    ``text=``, YAML text. ``base_dir`` resolves relative paths of a dict or text deck."""
+    given = [x for x in (deck, path, text) if x is not None]
+    if len(given) != 1:
+        raise TypeError("decel.run takes exactly one of deck, path= or text=")
+    if text is not None:
+        if not isinstance(text, str):
+            raise TypeError(f"decel.run(text=...) takes a str, not {type(text).__name__}")
+        return load_text(text, base_dir=base_dir).run()
+    if path is not None:
+        return load(path).run()
     if isinstance(deck, Deck):
         return deck.run()
-    if isinstance(deck, dict):
-        return load_dict(deck).run()
-    if isinstance(deck, str) and "\n" in deck:
-        return load_dict(deck).run()
-    return load(deck).run()
+    if isinstance(deck, Mapping):
+        return load_dict(deck, base_dir=base_dir).run()
+    if isinstance(deck, (str, os.PathLike)):
+        return load(deck).run()
+    raise TypeError(f"decel.run cannot run a {type(deck).__name__}")
 
 
-def read_run(folder):
+def read_run(folder: PathLike) -> Result:
     """Reads a ``decel run`` output folder (history.csv, events.csv, summary.json) into a
     Result (deck None)."""
     folder = os.fspath(folder)
     hist = read_history_csv(os.path.join(folder, "history.csv"))
-    summary = {}
+    summary: dict[str, Any] = {}
     sp = os.path.join(folder, "summary.json")
     if os.path.exists(sp):
         with open(sp) as f:

@@ -10,9 +10,14 @@ from __future__ import annotations
 import csv
 import difflib
 import os
-from collections import namedtuple
+from collections.abc import Sequence
+from typing import NamedTuple, Union
 
 import numpy as np
+import numpy.typing as npt
+
+#: A file path.
+PathLike = Union[str, "os.PathLike[str]"]
 
 #: Unit suffixes (as in column names) and how they are printed on axes.
 UNIT_SUFFIXES = {
@@ -38,11 +43,15 @@ UNIT_SUFFIXES = {
 # Longest first, so "speed_m_s" is m/s, not s, and "gravity_m_s2" is m/s², not s2.
 _SUFFIX_ORDER = sorted(UNIT_SUFFIXES, key=len, reverse=True)
 
-Event = namedtuple("Event", ["name", "time", "trigger"])
-Event.__doc__ = "An event that fired: name, located time [s], trigger description."
+class Event(NamedTuple):
+    """An event that fired: name, located time [s], trigger description."""
+
+    name: str
+    time: float
+    trigger: str
 
 
-def split_column(column):
+def split_column(column: str) -> tuple[str, str, str]:
     """``"probe.v_north_m_s"`` → ``("probe", "v_north", "m_s")``; body is "" for ``time_s``,
     the unit suffix is "" for a dimensionless quantity (``mach``, ``slack``)."""
     body, _, quantity = column.rpartition(".")
@@ -52,12 +61,12 @@ def split_column(column):
     return body, quantity, ""
 
 
-def unit_of(column):
+def unit_of(column: str) -> str:
     """The printable unit of a column ("m/s", "deg", ...; "" when dimensionless)."""
     return UNIT_SUFFIXES.get(split_column(column)[2], "")
 
 
-def axis_label(column, with_body=False):
+def axis_label(column: str, with_body: bool = False) -> str:
     """An axis label with its unit: ``"altitude [m]"``, ``"mach [-]"``."""
     body, quantity, _ = split_column(column)
     name = quantity.replace("_", " ")
@@ -69,7 +78,7 @@ def axis_label(column, with_body=False):
 class History:
     """Columns of a time history as read-only numpy arrays: ``h["probe.altitude_m"]``."""
 
-    def __init__(self, columns, data, source=""):
+    def __init__(self, columns: Sequence[str], data: npt.ArrayLike, source: str = "") -> None:
         data = np.asarray(data, dtype=float)
         if data.ndim != 2 or data.shape[1] != len(columns):
             raise ValueError(f"history data of shape {data.shape} for {len(columns)} columns")
@@ -79,22 +88,22 @@ class History:
         self.source = source
 
     @property
-    def columns(self):
+    def columns(self) -> list[str]:
         """Column names, ``time_s`` first."""
         return list(self._columns)
 
     @property
-    def data(self):
+    def data(self) -> npt.NDArray[np.float64]:
         """The whole history, shape (rows, columns)."""
         return self._data
 
-    def __len__(self):
+    def __len__(self) -> int:
         return self._data.shape[0]
 
-    def __contains__(self, column):
+    def __contains__(self, column: object) -> bool:
         return column in self._index
 
-    def __getitem__(self, column):
+    def __getitem__(self, column: str) -> npt.NDArray[np.float64]:
         try:
             return self._data[:, self._index[column]]
         except KeyError:
@@ -103,27 +112,27 @@ class History:
             raise KeyError(f"no history column '{column}'{hint}") from None
 
     @property
-    def time(self):
+    def time(self) -> npt.NDArray[np.float64]:
         """Time [s] (the ``time_s`` column)."""
         return self["time_s"]
 
-    def units(self, column):
+    def units(self, column: str) -> str:
         """Printable unit of a column, from its suffix ("m", "m/s", "" if dimensionless)."""
         if column not in self._index:
             self[column]  # raises KeyError with suggestions
         return unit_of(column)
 
     @property
-    def bodies(self):
+    def bodies(self) -> list[str]:
         """Names of the bodies (and connectors) with columns, in column order."""
-        seen = []
+        seen: list[str] = []
         for c in self._columns:
             body = c.rpartition(".")[0]
             if body and body not in seen:
                 seen.append(body)
         return seen
 
-    def column(self, body, quantity):
+    def column(self, body: str, quantity: str) -> str:
         """The column of ``body`` whose quantity (with or without unit suffix) is ``quantity``:
         ``h.column("probe", "altitude")`` → ``"probe.altitude_m"``."""
         for c in self._columns:
@@ -132,12 +141,12 @@ class History:
                 return c
         raise KeyError(f"no column for body '{body}' and quantity '{quantity}'")
 
-    def quantities(self, body):
+    def quantities(self, body: str) -> list[str]:
         """Full column names of one body."""
         return [c for c in self._columns if c.rpartition(".")[0] == body]
 
 
-def read_history_csv(path):
+def read_history_csv(path: PathLike) -> History:
     """Reads a ``history.csv`` (empty cells are NaN) into a History."""
     with open(path, newline="") as f:
         reader = csv.reader(f)
@@ -147,7 +156,7 @@ def read_history_csv(path):
     return History(header, data, source=os.path.abspath(path))
 
 
-def read_events_csv(path):
+def read_events_csv(path: PathLike) -> list[tuple[Event, list[str]]]:
     """Reads ``events.csv`` into a list of (Event, actions) pairs."""
     out = []
     with open(path, newline="") as f:

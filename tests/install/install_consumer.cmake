@@ -1,0 +1,100 @@
+# ctest install_consumer: installs the build into a fresh prefix under the build folder, then
+# configures, builds and runs tests/install (a program using find_package(decel) and
+# decel::decel) against that prefix alone, and runs the installed command and Python package.
+# Arguments: BUILD_DIR SOURCE_DIR WORK_DIR CONFIG CXX GENERATOR; PYTHON (the interpreter the
+# package was built for, empty without the C++ module) and PYTHON_INSTALL_DIR.
+cmake_minimum_required(VERSION 3.22)
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    string(REPLACE ";" " " cmd "${ARGN}")
+    message(FATAL_ERROR "failed (${rc}): ${cmd}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+set(prefix ${WORK_DIR}/prefix)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+if(CONFIG)
+  set(config_args --config ${CONFIG})
+endif()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} ${config_args})
+
+# What the prefix must hold.
+foreach(f bin/decel include/decel/io/deck.h include/decel/core/diagnostics.h
+          include/decel/sim/run.h lib/cmake/decel/decelConfig.cmake
+          lib/cmake/decel/decelConfigVersion.cmake lib/cmake/decel/decelTargets.cmake)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "install: ${prefix}/${f} missing")
+  endif()
+endforeach()
+foreach(layer core env aero dynamics decelerator events sim mc io)
+  file(GLOB lib ${prefix}/lib*/libdecel_${layer}.a)
+  if(NOT lib)
+    message(FATAL_ERROR "install: libdecel_${layer}.a missing")
+  endif()
+endforeach()
+# No path of the source or build tree may be left in the package files.
+file(GLOB pkg_files ${prefix}/lib/cmake/decel/*.cmake)
+foreach(f ${pkg_files})
+  file(READ ${f} text)
+  foreach(tree ${SOURCE_DIR} ${BUILD_DIR})
+    string(FIND "${text}" "${tree}/" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "install: ${f} refers to ${tree}")
+    endif()
+  endforeach()
+endforeach()
+
+# The consumer, configured with only the prefix to find Decel in.
+set(cbuild ${WORK_DIR}/consumer)
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install -B ${cbuild} -G ${GENERATOR}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${cbuild} ${config_args})
+set(exe ${cbuild}/consumer)
+if(NOT EXISTS ${exe})
+  set(exe ${cbuild}/${CONFIG}/consumer)  # a multi-configuration generator
+endif()
+run(${exe} ${SOURCE_DIR}/tests/install/drop.yaml)
+message(STATUS "${out}")
+
+# decel::cli is the installed command.
+file(STRINGS ${cbuild}/decel_cli.txt cli)
+if(NOT cli STREQUAL "${prefix}/bin/decel")
+  message(FATAL_ERROR "decel::cli is ${cli}, not ${prefix}/bin/decel")
+endif()
+run(${cli} --version)
+
+if(NOT PYTHON)
+  message(STATUS "no Python module in this build: the installed package is not checked")
+  return()
+endif()
+# The installed package, with nothing of the build on the path and no user site-packages.
+if(IS_ABSOLUTE "${PYTHON_INSTALL_DIR}")
+  message(STATUS "the package is installed outside the prefix (${PYTHON_INSTALL_DIR}): not checked")
+  return()
+endif()
+set(clean_env ${CMAKE_COMMAND} -E env --unset=PYTHONPATH --unset=DECEL_BINARY
+    --unset=DECEL_PYTHON PYTHONNOUSERSITE=1)
+run(${clean_env} PYTHONPATH=${prefix}/${PYTHON_INSTALL_DIR}
+    ${PYTHON} ${SOURCE_DIR}/tests/install/check_python.py ${prefix})
+message(STATUS "${out}")
+# The installed command's report finds the installed package by itself (no PYTHONPATH): an
+# interpreter wrapper ($DECEL_PYTHON) records the PYTHONPATH the command gave it.
+set(probe ${WORK_DIR}/python_probe.sh)
+file(WRITE ${probe} "#!/bin/sh\nprintf '%s' \"$PYTHONPATH\" > '${WORK_DIR}/report_pythonpath.txt'\nexec '${PYTHON}' \"$@\"\n")
+file(CHMOD ${probe} PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+run(${clean_env} ${prefix}/bin/decel run ${SOURCE_DIR}/tests/install/drop.yaml -o ${WORK_DIR}/run -q)
+run(${clean_env} DECEL_PYTHON=${probe} ${prefix}/bin/decel report ${WORK_DIR}/run)
+file(READ ${WORK_DIR}/report_pythonpath.txt report_path)
+file(REAL_PATH ${prefix}/${PYTHON_INSTALL_DIR} want)
+file(REAL_PATH "${report_path}" got)
+if(NOT got STREQUAL want)
+  message(FATAL_ERROR "the installed decel report used PYTHONPATH '${report_path}', not ${want}")
+endif()
+if(NOT EXISTS ${WORK_DIR}/run/report/index.html)
+  message(FATAL_ERROR "the installed decel report wrote no ${WORK_DIR}/run/report/index.html")
+endif()
