@@ -104,6 +104,35 @@ set(DECEL_BINDIR \"${CMAKE_INSTALL_BINDIR}\")
 set(DECEL_VERSION \"${PROJECT_VERSION}\")
 include(\"${CMAKE_CURRENT_SOURCE_DIR}/install_build_info.cmake\")" COMPONENT python)
 
+if(DECEL_TESTS AND TARGET _decel)
+  # pip install --no-build-isolation . into a venv (tests/install/pip_install.cmake), when this
+  # interpreter has venv, pip, setuptools and wheel (Debian: python3-venv, python3-pip,
+  # python3-setuptools, python3-wheel).
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import setuptools, wheel, ensurepip, venv, pip"
+    RESULT_VARIABLE pip_rc OUTPUT_QUIET ERROR_QUIET)
+  if(pip_rc EQUAL 0)
+    add_test(NAME python_pip_install COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/pip_test
+      -DPYTHON=${Python_EXECUTABLE} -P ${CMAKE_SOURCE_DIR}/tests/install/pip_install.cmake)
+    set_tests_properties(python_pip_install PROPERTIES TIMEOUT 600)
+  else()
+    message(STATUS "decel: no venv/pip/setuptools/wheel for ${Python_EXECUTABLE}: "
+                   "test python_pip_install not added")
+  endif()
+  # mypy over the package as the build assembled it (pyproject.toml [tool.mypy]), when Debian's
+  # python3-mypy is installed.
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import mypy"
+    RESULT_VARIABLE mypy_rc OUTPUT_QUIET ERROR_QUIET)
+  if(mypy_rc EQUAL 0)
+    add_test(NAME python_types COMMAND ${Python_EXECUTABLE} -m mypy
+      --config-file ${CMAKE_SOURCE_DIR}/pyproject.toml --cache-dir ${CMAKE_BINARY_DIR}/mypy_cache
+      -p decel WORKING_DIRECTORY ${DECEL_PYTHON_DIR})
+    set_tests_properties(python_types PROPERTIES ENVIRONMENT "PYTHONNOUSERSITE=1" TIMEOUT 300)
+  else()
+    message(STATUS "decel: mypy not found for ${Python_EXECUTABLE}: test python_types not added")
+  endif()
+endif()
+
 if(DECEL_TESTS)
   add_test(NAME python_tests
            COMMAND ${report_python} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)

@@ -5,14 +5,7 @@
 # package was built for, empty without the C++ module) and PYTHON_INSTALL_DIR.
 cmake_minimum_required(VERSION 3.22)
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    string(REPLACE ";" " " cmd "${ARGN}")
-    message(FATAL_ERROR "failed (${rc}): ${cmd}\n${out}\n${err}")
-  endif()
-  set(out "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/common.cmake)
 
 set(prefix ${WORK_DIR}/prefix)
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -72,29 +65,10 @@ if(NOT PYTHON)
   message(STATUS "no Python module in this build: the installed package is not checked")
   return()
 endif()
-# The installed package, with nothing of the build on the path and no user site-packages.
+# The installed package (on PYTHONPATH, as for a prefix that is no venv) and command.
 if(IS_ABSOLUTE "${PYTHON_INSTALL_DIR}")
   message(STATUS "the package is installed outside the prefix (${PYTHON_INSTALL_DIR}): not checked")
   return()
 endif()
-set(clean_env ${CMAKE_COMMAND} -E env --unset=PYTHONPATH --unset=DECEL_BINARY
-    --unset=DECEL_PYTHON PYTHONNOUSERSITE=1)
-run(${clean_env} PYTHONPATH=${prefix}/${PYTHON_INSTALL_DIR}
-    ${PYTHON} ${SOURCE_DIR}/tests/install/check_python.py ${prefix})
-message(STATUS "${out}")
-# The installed command's report finds the installed package by itself (no PYTHONPATH): an
-# interpreter wrapper ($DECEL_PYTHON) records the PYTHONPATH the command gave it.
-set(probe ${WORK_DIR}/python_probe.sh)
-file(WRITE ${probe} "#!/bin/sh\nprintf '%s' \"$PYTHONPATH\" > '${WORK_DIR}/report_pythonpath.txt'\nexec '${PYTHON}' \"$@\"\n")
-file(CHMOD ${probe} PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
-run(${clean_env} ${prefix}/bin/decel run ${SOURCE_DIR}/tests/install/drop.yaml -o ${WORK_DIR}/run -q)
-run(${clean_env} DECEL_PYTHON=${probe} ${prefix}/bin/decel report ${WORK_DIR}/run)
-file(READ ${WORK_DIR}/report_pythonpath.txt report_path)
-file(REAL_PATH ${prefix}/${PYTHON_INSTALL_DIR} want)
-file(REAL_PATH "${report_path}" got)
-if(NOT got STREQUAL want)
-  message(FATAL_ERROR "the installed decel report used PYTHONPATH '${report_path}', not ${want}")
-endif()
-if(NOT EXISTS ${WORK_DIR}/run/report/index.html)
-  message(FATAL_ERROR "the installed decel report wrote no ${WORK_DIR}/run/report/index.html")
-endif()
+check_installed_python(${prefix} ${prefix}/${PYTHON_INSTALL_DIR} ${PYTHON}
+                       PYTHONPATH=${prefix}/${PYTHON_INSTALL_DIR})

@@ -106,3 +106,15 @@ def test_public_api_has_type_hints():
     assert not missing, f"without type hints: {missing}"
     assert os.path.exists(os.path.join(PACKAGE_DIR, "py.typed"))
     assert os.path.exists(os.path.join(PACKAGE_DIR, "_decel.pyi"))
+
+
+def test_pip_metadata_version_is_the_projects():
+    import re
+
+    from conftest import SOURCE_DIR
+
+    cmake = (SOURCE_DIR / "CMakeLists.txt").read_text()
+    project = re.search(r"project\(decel VERSION ([0-9.]+)", cmake).group(1)
+    pyproject = (SOURCE_DIR / "pyproject.toml").read_text()
+    assert re.search(r'^version = "([0-9.]+)"', pyproject, re.M).group(1) == project
+    assert decel.__version__ == project

@@ -205,7 +205,7 @@ class Campaign:
         if not os.path.exists(path):
             raise FileNotFoundError(f"{path}: the campaign kept no histories")
         try:
-            import h5py  # type: ignore[import]
+            import h5py
         except ImportError:
             raise ImportError("reading histories.h5 needs h5py: apt-get install python3-h5py "
                               "(not installed; cases.csv and summary.json are readable)") from None
