@@ -3,6 +3,7 @@ PYTHONPATH into the build, no user site-packages): the installed package must be
 imported, find the installed `decel` command, and run drop.yaml (given as text) to its
 closed-form answer (free fall from 1000 m for 10 s at g = 9.80665 m/s^2, no drag: 509.6675 m)."""
 import os
+import site
 import sys
 
 prefix = os.path.realpath(sys.argv[1])
@@ -11,7 +12,7 @@ import decel.campaign  # noqa: E402
 
 pkg = os.path.realpath(os.path.dirname(decel.__file__))
 assert pkg.startswith(prefix + os.sep), f"decel imported from {pkg}, not from {prefix}"
-assert not any(p.endswith("decel.pth") for p in sys.path)
+assert not site.ENABLE_USER_SITE  # no user site-packages (an old decel.pth there)
 binary = os.path.realpath(decel.campaign.decel_binary())
 assert binary == os.path.join(prefix, "bin", "decel"), binary
 assert os.path.exists(os.path.join(pkg, "py.typed"))
