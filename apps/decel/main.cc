@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "decel/decelerator/parachute_element.h"
 #include "decel/io/deck.h"
 #include "decel/io/outputs.h"
 #include "decel/sim/run.h"
@@ -28,12 +29,68 @@ int PrintInputError(const decel::InputError& e) {
   return kExitBadInput;
 }
 
+// "a, b and c" for a list of names.
+std::string NameList(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) {
+    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return s;
+}
+
+std::string Count(size_t n, const char* one, const char* many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
+// What the deck holds: its bodies, its parachutes (each also a body of the system, not counted
+// as one of the deck's), its own events and the implicit ones, and a campaign's size.
+std::string DeckSummary(const decel::io::CompiledDeck& d) {
+  const decel::sim::Model& m = *d.model;
+  const auto& sys = m.system;
+  const auto chutes = decel::decelerator::ParachutesOf(sys);
+  std::vector<std::string> bodies, parachutes, user, implicit;
+  std::vector<bool> is_chute(sys.body_count(), false);
+  for (const auto* c : chutes) {
+    is_chute[c->parachute().body] = true;
+    const auto model = c->parachute().model;
+    parachutes.push_back(fmt::format("{} ({}, on {})", c->parachute().name,
+                                     model == decel::decelerator::ParachuteModel::kSimple ? "simple"
+                                     : model == decel::decelerator::ParachuteModel::kMultiBody
+                                         ? "multibody"
+                                         : "two_body",
+                                     sys.body(c->parachute().vehicle).name));
+  }
+  for (size_t b = 0; b < sys.body_count(); ++b) {
+    if (is_chute[b]) continue;
+    const bool rigid = sys.body(b).kind == decel::dynamics::BodyKind::kRigid6Dof;
+    bodies.push_back(fmt::format("{} ({})", sys.body(b).name, rigid ? "rigid_6dof" : "point_mass"));
+  }
+  for (size_t k = 0; k < m.events.size(); ++k) {
+    (k < m.user_events ? user : implicit).push_back(m.events[k].name);
+  }
+  auto line = [](size_t n, const char* one, const char* many, const char* what,
+                 const std::vector<std::string>& names) {
+    return fmt::format("  {}{}{}{}\n", Count(n, one, many), what, names.empty() ? "" : ": ",
+                       NameList(names));
+  };
+  std::string s = line(bodies.size(), "body", "bodies", "", bodies);
+  s += line(parachutes.size(), "parachute", "parachutes", "", parachutes);
+  s += line(user.size(), "event", "events", " of the deck's", user);
+  s += line(implicit.size(), "event", "events", " implicit (parachute phases, ground impact)",
+            implicit);
+  s += fmt::format("  end time {} s\n", m.end_time);
+  if (d.campaign.present) {
+    s += fmt::format("  campaign: {}, {} (`decel mc` runs it; `decel run` runs the nominal case)\n",
+                     Count(d.campaign.runs, "run", "runs"),
+                     Count(d.campaign.dispersions, "dispersion", "dispersions"));
+  }
+  return s;
+}
+
 int Check(const std::string& deck) {
   try {
     auto d = decel::io::LoadDeck(deck);
-    std::cout << fmt::format("{}: ok ({} bodies, {} events, end time {} s)\n", deck,
-                             d.model->system.body_count(), d.model->events.size(),
-                             d.model->end_time);
+    std::cout << fmt::format("{}: ok\n{}", deck, DeckSummary(d));
     return kExitOk;
   } catch (const decel::InputError& e) {
     return PrintInputError(e);
@@ -46,6 +103,12 @@ int Run(const std::string& deck, std::string out_dir, bool quiet) {
     d = decel::io::LoadDeck(deck);
   } catch (const decel::InputError& e) {
     return PrintInputError(e);
+  }
+  if (d.campaign.present && !quiet) {
+    std::cout << fmt::format(
+        "{}: a campaign deck ({} runs): running its nominal case, without dispersions (`decel "
+        "mc` runs the campaign)\n",
+        deck, d.campaign.runs);
   }
   if (out_dir.empty()) out_dir = (fs::path("out") / d.model->name).string();
   std::error_code ec;

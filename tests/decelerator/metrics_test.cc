@@ -33,7 +33,7 @@ std::string S(double v) {
 // stops growing and the speed keeps falling: F_k = ½ρ·V(t_fo,k)²·A_k. (The force rises while
 // Ȧ > ρ·A²·V/m, true throughout for this mass: the Pflanz peak before full open of a light
 // vehicle is loads_test's.)
-TEST(ParachuteMetrics, ReefedStagesOpeningLoadsAreAtFullOpen) {
+TEST(MetricDefinitions, ReefedStagesOpeningLoadsAreAtFullOpen) {
   const double m = 5e4, v0 = 80.0, a0 = 4.0, a1 = 20.0, t0 = 2.0, td = 3.0, t1 = 1.0;
   const double h = 1000.0, scale = 1e9;
   const double rho = std::exp(-h / scale);  // exponential air, 1 kg/m³ at the surface
@@ -94,7 +94,7 @@ end_time: 8 s
 // The issue's case: 100 kg under (CdS) = 20 m² from the start, here at its equilibrium speed
 // v = √(2mg/(ρ·CdS)) in constant density. The canopy that starts open needs no pack, lines or
 // connector; it has no snatch and no opening, and it is in steady descent at once.
-TEST(ParachuteMetrics, OpenAtStartInEquilibriumIsSteadyAtOnce) {
+TEST(MetricDefinitions, OpenAtStartInEquilibriumIsSteadyAtOnce) {
   const double m = 100.0, cds = 20.0, rho = 1.2;
   const double v = std::sqrt(2.0 * m * kG0 / (rho * cds));
   const std::string deck = R"yaml(
@@ -142,7 +142,7 @@ end_time: 60 s
 // (the Huygens stabiliser's case) reports its opening load inside the window, at its end here
 // (t_fo + max(t_fo, 1 s) = 2 s), while the peak force of the whole run comes long after, as the
 // canopy brakes the payload's fall in the denser air below, above m·g.
-TEST(ParachuteMetrics, OpeningIsInsideItsWindowNotTheLaterSteadyLoad) {
+TEST(MetricDefinitions, OpeningIsInsideItsWindowNotTheLaterSteadyLoad) {
   const double m = 100.0;
   const std::string deck = R"yaml(
 planet: {shape: flat, gravity: {model: constant, g: 9.80665 m/s^2}}
@@ -174,7 +174,7 @@ end_time: 2 h
 }
 
 // A parachute that is never deployed has every metric null, each saying so.
-TEST(ParachuteMetrics, NeverDeployedIsNullWithReason) {
+TEST(MetricDefinitions, NeverDeployedIsNullWithReason) {
   const std::string deck = R"yaml(
 planet: {shape: flat, gravity: {model: constant, g: 9.80665 m/s^2}}
 atmosphere: {model: us1976}
@@ -202,7 +202,7 @@ end_time: 2 s
 }
 
 // The keys a model does not use are not asked for; the ones it uses are, located.
-TEST(ParachuteMetrics, KeysOnlyWhereTheModelUsesThem) {
+TEST(MetricDefinitions, KeysOnlyWhereTheModelUsesThem) {
   const std::string head = R"yaml(
 planet: {shape: flat, gravity: {model: constant, g: 9.80665 m/s^2}}
 atmosphere: {model: us1976}

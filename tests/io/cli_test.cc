@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -111,6 +112,38 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(Exit(kBin + " run"), 2);
   EXPECT_EQ(Exit(kBin + " --help"), 0);
   EXPECT_EQ(Exit(kBin + " run --help"), 0);
+}
+
+// Runs cmd and returns what it printed on standard output.
+std::string Output(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+// `decel run` on a campaign deck runs the nominal case and says so; `decel check` lists what
+// the deck holds, its own events apart from the implicit ones.
+TEST(Cli, CampaignDeckRunsItsNominalCaseAndCheckSaysWhatTheDeckHolds) {
+  const fs::path out = fs::path(::testing::TempDir()) / "cli_campaign_nominal";
+  fs::remove_all(out);
+  const std::string deck = kSrc + "/examples/monte_carlo/first_drop_mc.yaml";
+  const std::string run = Output(kBin + " run " + deck + " -o " + out.string());
+  EXPECT_NE(run.find("a campaign deck (200 runs): running its nominal case"), std::string::npos)
+      << run;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  const std::string check = Output(kBin + " check " + deck);
+  EXPECT_NE(check.find(": ok\n  1 body: probe (rigid_6dof)\n  0 parachutes\n"
+                       "  1 event of the deck's: ballast_drop\n"
+                       "  1 event implicit (parachute phases, ground impact): "
+                       "probe.ground_impact\n"),
+            std::string::npos)
+      << check;
+  EXPECT_NE(check.find("campaign: 200 runs, 7 dispersions"), std::string::npos) << check;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "decel/io/campaign_spec.h"
 #include "decel/io/compile_parachutes.h"
 #include "decel/io/parse_bodies.h"
 #include "decel/io/parse_env.h"
@@ -38,6 +39,7 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
   // Events: the user's (with the despin controllers they enable), the elements' (parachutes'),
   // then every name resolved, then the ground impacts.
   UserEvents user = ParseUserEvents(top, model.get());
+  model->user_events = model->events.size();
   AddElementEvents(model.get());
   ResolveEvents(top, user, model.get());
   AddGroundImpacts(deck.stop_at_ground, model.get());
@@ -59,7 +61,13 @@ namespace {
 CompiledDeck Finish(DeckNode tree, const std::string& path, const std::string& name,
                     Diagnostics& diag) {
   CompiledDeck out;
+  // A campaign deck compiles to its nominal case; its monte_carlo section is still checked.
+  DeckNode section = ExtractMonteCarlo(tree);
   if (diag.empty()) out.model = CompileModel(tree, name, diag);
+  if (out.model && section.kind != DeckNode::Kind::kNull) {
+    const CampaignSpec spec = ParseCampaign(section, tree, *out.model, diag);
+    out.campaign = {true, spec.runs, spec.dispersions.size()};
+  }
   if (!diag.empty()) throw InputError(diag);
   out.tree = std::move(tree);
   out.path = path;

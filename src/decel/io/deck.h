@@ -2,6 +2,7 @@
 // Every problem in the deck is collected; nothing runs unless the deck is clean.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -14,6 +15,13 @@ struct CompiledDeck {
   std::shared_ptr<const sim::Model> model;  ///< null when the deck has errors
   DeckNode tree;                            ///< the deck with includes resolved
   std::string path;                         ///< deck file ("" for text)
+  /// A campaign deck (with a `monte_carlo:` section, validated): its size. The model is the
+  /// nominal case, without dispersions.
+  struct CampaignInfo {
+    bool present = false;
+    uint64_t runs = 0;
+    size_t dispersions = 0;
+  } campaign;
 };
 
 /// Builds the model from a loaded tree; every problem goes to `diag` (which then holds at

@@ -108,12 +108,17 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
   std::vector<double> q(names.size());
   auto fin = nlohmann::json::object();
   auto range = nlohmann::json::object();
+  const sim::LocalFrame frame = sim::LocalFrame::Of(m);
+  std::vector<double> xdot(m.system.state_size());
+  const bool have_state = !r.state.empty() && r.state.size() == m.system.state_size();
+  if (have_state) m.system.Derivatives(r.time, r.state.data(), r.discrete, xdot.data());
   for (size_t b = 0; b < m.system.body_count(); ++b) {
     const std::string& bn = m.system.body(b).name;
-    if (r.discrete.active.size() > b && r.discrete.active[b] && !r.state.empty()) {
-      sim::BodyQuantities(m.system, b, r.time, r.state.data(), r.discrete, q.data());
+    if (r.discrete.active.size() > b && r.discrete.active[b] && have_state) {
+      sim::BodyQuantities(m.system, b, r.time, r.state.data(), r.discrete, q.data(), nullptr,
+                          xdot.data(), &frame);
       auto o = nlohmann::json::object();
-      for (size_t k = 0; k < names.size(); ++k) o[names[k]] = Finite(q[k]);
+      for (size_t k : sim::WrittenQuantities(m.system.body(b))) o[names[k]] = Finite(q[k]);
       fin[bn] = o;
     }
     if (b < r.range.size()) {

@@ -9,6 +9,9 @@
 #include "decel/sim/cvode_integrator.h"
 
 namespace decel::io {
+namespace {
+constexpr double kHalfPi = 1.5707963267948966;  // π/2
+}  // namespace
 
 void ParseIntegrator(const MapReader& top, sim::Model* model) {
   model->start_time = 0.0;
@@ -49,6 +52,13 @@ void ParseIntegrator(const MapReader& top, sim::Model* model) {
   if (outr.valid()) {
     model->output.interval =
         outr.Quantity("interval", dim::kTime, model->output.interval, MapReader::Positive());
+    MapReader origin = outr.Map("origin");
+    if (origin.valid()) {
+      model->output.origin_given = true;
+      model->output.origin_latitude =
+          origin.Quantity("latitude", dim::kAngle, std::nullopt, {-kHalfPi, kHalfPi});
+      model->output.origin_longitude = origin.Quantity("longitude", dim::kAngle);
+    }
   }
   // A bound on the history, so that no deck can fill the disk: 1e8 rows of a few hundred bytes
   // each are tens of GB already.

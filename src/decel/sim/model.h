@@ -35,12 +35,19 @@ struct IntegratorSettings {
 
 struct OutputSettings {
   double interval = 0.1;  ///< history sample interval [s] (plus a row at every event)
+  /// Origin of the local position columns (north/east, downrange/crossrange): the ground
+  /// point below the first body's start unless given [rad].
+  bool origin_given = false;
+  double origin_latitude = 0.0, origin_longitude = 0.0;
 };
 
 struct Model {
   std::string name;  ///< deck name (output folder default)
   dynamics::System system;
   std::vector<events::EventDefinition> events;
+  /// events[0, user_events) are the deck's own (`events:`); the rest are implicit: the
+  /// elements' (a parachute's line stretch, full open, disreef) and the ground impacts.
+  size_t user_events = 0;
   /// Flight-software despin controllers, ticked by the run loop at their own rates
   /// (DiscreteState::spin_control[k] is controller k's state).
   std::vector<events::DespinController> despin;

@@ -47,13 +47,48 @@ const std::vector<std::string>& BodyQuantityNames() {
       "sensed_accel_x_m_s2",
       "alpha_total_deg",
       "heat_rate_W_m2",
+      "north_m",
+      "east_m",
+      "downrange_m",
+      "crossrange_m",
+      "force_north_N",
+      "force_east_N",
+      "force_down_N",
+      "parachute_force_north_N",
+      "parachute_force_east_N",
+      "parachute_force_down_N",
   };
   return kNames;
 }
 
+LocalFrame LocalFrame::Of(const Model& model) {
+  LocalFrame f;
+  const dynamics::System& sys = model.system;
+  if (sys.body_count() == 0) return f;
+  const env::Planet& planet = sys.environment().planet;
+  const dynamics::DiscreteState d =
+      sys.InitialDiscreteState(model.events.size(), model.despin.size());
+  dynamics::BodySample s;
+  sys.Sample(0, model.start_time, model.initial_state.data(), d, &s);
+  const double lat = model.output.origin_given ? model.output.origin_latitude : s.geodetic.latitude;
+  const double lon =
+      model.output.origin_given ? model.output.origin_longitude : s.geodetic.longitude;
+  f.origin_F = planet.GeodeticToFixed(env::Geodetic{lat, lon, 0.0});
+  f.R_FN = planet.NedToFixed(lat, lon);
+  // The initial heading: of the first body's planet-relative horizontal velocity, else of a
+  // rigid body's x axis, else north.
+  if (std::hypot(s.v_N.x(), s.v_N.y()) > 0.0) {
+    f.heading = std::atan2(s.v_N.y(), s.v_N.x());
+  } else if (sys.body(0).kind == dynamics::BodyKind::kRigid6Dof) {
+    f.heading = s.euler.yaw;
+  }
+  f.valid = true;
+  return f;
+}
+
 void BodyQuantities(const dynamics::System& sys, size_t body, double t, const double* x,
                     const dynamics::DiscreteState& d, double* o, dynamics::BodySample* sample,
-                    const double* xdot) {
+                    const double* xdot, const LocalFrame* frame) {
   dynamics::BodySample local;
   dynamics::BodySample& s = sample ? *sample : local;
   sys.Sample(body, t, x, d, &s);
@@ -118,12 +153,65 @@ void BodyQuantities(const dynamics::System& sys, size_t body, double t, const do
   const auto& heating = sys.body(body).heating;
   o[k++] =
       heating.enabled() ? aero::SuttonGravesHeatRate(heating, s.air.density, s.aero_in.speed) : nan;
+  // Local position: components of p_F − origin in the origin's NED frame (its tangent plane;
+  // on a flat planet the planet-fixed north and east themselves), and along and across the
+  // initial heading (crossrange positive to the right).
+  if (frame && frame->valid) {
+    const Vec3 r_N = frame->R_FN.transpose() * (s.p_F - frame->origin_F);
+    const double c = std::cos(frame->heading), sn = std::sin(frame->heading);
+    o[k++] = r_N.x();
+    o[k++] = r_N.y();
+    o[k++] = c * r_N.x() + sn * r_N.y();
+    o[k++] = -sn * r_N.x() + c * r_N.y();
+  } else {
+    for (int j = 0; j < 4; ++j) o[k++] = nan;
+  }
+  // Forces in NED, from the derivative just evaluated (the loads every element added, the
+  // body's aerodynamics among them): the total external force with gravity on the body's own
+  // mass, and the part the other elements apply (its parachutes' risers, bridles and drag).
+  if (xdot) {
+    const auto& w = d.work;
+    const Mat3 R_IN = sys.environment().planet.FixedToInertial(t) *
+                      sys.environment().planet.NedToFixedAt(s.p_F, s.geodetic);
+    const Vec3 loads_I = w.force_I[body];
+    Vec3 aero_I = s.R_IB * s.aero_out.force_B;
+    if (!rigid) {
+      const double va = s.v_air_I.norm();
+      aero_I = va > 0.0 ? Vec3(s.aero_out.force_B.x() * s.v_air_I / va) : Vec3::Zero();
+    }
+    const Vec3 total_N = R_IN.transpose() * (loads_I + w.gravity_mass[body] * s.gravity_I);
+    const Vec3 chute_N = R_IN.transpose() * (loads_I - aero_I);
+    for (int j = 0; j < 3; ++j) o[k++] = total_N[j];
+    for (int j = 0; j < 3; ++j) o[k++] = chute_N[j];
+  } else {
+    for (int j = 0; j < 6; ++j) o[k++] = nan;
+  }
+}
+
+std::vector<size_t> WrittenQuantities(const dynamics::Body& b) {
+  // Attitude, rates, incidence and body-axis quantities do not exist for a point mass; the
+  // heat rate only for a body with heating.
+  static const std::vector<std::string> kRigidOnly = {
+      "roll_deg",        "pitch_deg",      "yaw_deg",       "p_deg_s",   "q_deg_s",
+      "r_deg_s",         "alpha_deg",      "beta_deg",      "nadir_deg", "sensed_accel_x_m_s2",
+      "alpha_total_deg", "aero_force_y_N", "aero_force_z_N"};
+  const auto& names = BodyQuantityNames();
+  std::vector<size_t> keep;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const bool rigid_only =
+        std::find(kRigidOnly.begin(), kRigidOnly.end(), names[i]) != kRigidOnly.end();
+    if (rigid_only && b.kind != dynamics::BodyKind::kRigid6Dof) continue;
+    if (names[i] == "heat_rate_W_m2" && !b.heating.enabled()) continue;
+    keep.push_back(i);
+  }
+  return keep;
 }
 
 Recorder::Recorder(const Model& model) : model_(model) {
   columns_.push_back("time_s");
   for (const auto& b : model.system.bodies()) {
-    for (const auto& q : BodyQuantityNames()) columns_.push_back(b.name + "." + q);
+    written_.push_back(WrittenQuantities(b));
+    for (size_t q : written_.back()) columns_.push_back(b.name + "." + BodyQuantityNames()[q]);
   }
   for (const auto& e : model.system.elements()) {
     const size_t before = columns_.size();
@@ -138,27 +226,29 @@ Recorder::Recorder(const Model& model) : model_(model) {
   }
   xdot_.assign(model.system.state_size(), 0.0);
   row_.assign(columns_.size(), 0.0);
+  quantities_.assign(BodyQuantityNames().size(), 0.0);
+  frame_ = LocalFrame::Of(model);
   range_.resize(model.system.body_count());
 }
 
 const std::vector<double>& Recorder::Fill(double t, const double* x,
                                           const dynamics::DiscreteState& d) {
-  const size_t nq = BodyQuantityNames().size();
   row_[0] = t;
   model_.system.Derivatives(t, x, d, xdot_.data());
   dynamics::BodySample s;
+  double* o = row_.data() + 1;
   for (size_t b = 0; b < model_.system.body_count(); ++b) {
-    double* o = row_.data() + 1 + b * nq;
+    const std::vector<size_t>& written = written_[b];
     if (!d.active[b]) {
-      for (size_t k = 0; k < nq; ++k) o[k] = std::numeric_limits<double>::quiet_NaN();
+      for (size_t k = 0; k < written.size(); ++k) *o++ = std::numeric_limits<double>::quiet_NaN();
       continue;
     }
-    BodyQuantities(model_.system, b, t, x, d, o, &s, xdot_.data());
+    BodyQuantities(model_.system, b, t, x, d, quantities_.data(), &s, xdot_.data(), &frame_);
+    for (size_t q : written) *o++ = quantities_[q];
     range_[b].atmosphere += s.atmosphere_out_of_range;
     range_[b].wind += s.wind_out_of_range;
     range_[b].aero += s.aero_out.out_of_range;
   }
-  double* o = row_.data() + 1 + model_.system.body_count() * nq;
   const auto& elements = model_.system.elements();
   for (size_t e = 0; e < elements.size(); ++e) {
     if (element_columns_[e] == 0) continue;

@@ -30,6 +30,22 @@ class HistorySink {
 /// Names of the per-body quantities, in column order, with their unit suffix.
 const std::vector<std::string>& BodyQuantityNames();
 
+/// Indices into BodyQuantityNames() of the quantities a body's history columns hold: those
+/// that exist for its kind (no attitude columns for a point mass; a heat rate only with
+/// heating).
+std::vector<size_t> WrittenQuantities(const dynamics::Body& b);
+
+/// The frame of the local position columns (docs/outputs.md): the origin on the surface and its
+/// NED axes in planet-fixed components, and the initial heading [rad] from north.
+struct LocalFrame {
+  bool valid = false;
+  Vec3 origin_F = Vec3::Zero();
+  Mat3 R_FN = Mat3::Identity();
+  double heading = 0.0;
+  /// From the model's first body at the start (or its output.origin).
+  static LocalFrame Of(const Model& model);
+};
+
 /// Computes rows for a model. Holds preallocated scratch: one Recorder per run.
 class Recorder {
  public:
@@ -52,14 +68,20 @@ class Recorder {
   std::vector<std::string> columns_;
   std::vector<double> row_;
   std::vector<RangeCounts> range_;
-  std::vector<size_t> element_columns_;  ///< columns per element
-  std::vector<double> xdot_;             ///< derivative scratch (sensed acceleration)
+  std::vector<size_t> element_columns_;       ///< columns per element
+  std::vector<double> xdot_;                  ///< derivative scratch (sensed acceleration)
+  std::vector<std::vector<size_t>> written_;  ///< per body: WrittenQuantities
+  std::vector<double> quantities_;            ///< one body's quantities (scratch)
+  LocalFrame frame_;
   long rows_ = 0;
 };
 
-/// One body's quantities at (t, x) in the units of BodyQuantityNames(), written to out.
+/// One body's quantities at (t, x) in the units of BodyQuantityNames(), written to out. The
+/// sensed acceleration and the forces need `xdot`, the derivative just evaluated at (t, x, d)
+/// (its loads are read from d's workspace), the local position `frame`; NaN without them.
 void BodyQuantities(const dynamics::System& sys, size_t body, double t, const double* x,
                     const dynamics::DiscreteState& d, double* out,
-                    dynamics::BodySample* sample = nullptr, const double* xdot = nullptr);
+                    dynamics::BodySample* sample = nullptr, const double* xdot = nullptr,
+                    const LocalFrame* frame = nullptr);
 
 }  // namespace decel::sim
