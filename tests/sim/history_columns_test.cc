@@ -94,7 +94,8 @@ end_time: 1 s
 }
 
 // A payload hanging at its equilibrium speed under an open simple canopy in constant density
-// (no drag of its own): the canopy's drag, applied at the confluence point, is the weight, so
+// (no drag of its own; the density varies by 1e-9 over the run): the canopy's drag, applied at the
+// confluence point, is the weight to 1e-8, so
 // the parachute's force is −m·g down and the total external force is zero.
 TEST(HistoryColumns, ParachuteForceInTheVehicleColumns) {
   const double m = 100.0, g = 9.80665, cds = 20.0, rho = 1.2;
@@ -116,9 +117,9 @@ end_time: 5 s
 )yaml");
   ASSERT_EQ(o.r.status, sim::RunStatus::kCompleted) << o.r.reason;
   for (size_t row = 0; row < o.h.rows(); ++row) {
-    EXPECT_NEAR(o.h.at(row, "payload.parachute_force_down_N"), -m * g, 1e-9 * m * g);
+    EXPECT_NEAR(o.h.at(row, "payload.parachute_force_down_N"), -m * g, 1e-8 * m * g);
     EXPECT_NEAR(o.h.at(row, "payload.parachute_force_north_N"), 0.0, 1e-12);
-    EXPECT_NEAR(o.h.at(row, "payload.force_down_N"), 0.0, 1e-9 * m * g);
+    EXPECT_NEAR(o.h.at(row, "payload.force_down_N"), 0.0, 1e-8 * m * g);
     EXPECT_EQ(o.h.at(row, "payload.aero_force_x_N"), 0.0);
   }
 }
