@@ -5,8 +5,10 @@
 // anew (the path campaigns took before, and still take when a dispersion cannot be bound). It
 // covers value dispersions, multiply dispersions (an inline drag table scaled, a tabulated
 // atmosphere's density column scaled in memory, inertia, drag areas, fill constants),
-// ensembles (wind files loaded once and selected), values the compiler rejects (the case is
-// invalid with the compiler's own reason), and the reported fallback.
+// ensembles (wind files loaded once and selected), a file wind table's scale (with and without
+// a gust field), a generated wind's section parsed again (power law, gust seed), values the
+// compiler rejects (the case is invalid with the compiler's own reason), and the reported
+// fallback.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -87,8 +89,9 @@ TEST(Binding, FirstDropValuesAndScaledDragTable) {
   ExpectSameCases(c, 40);
 }
 
-// A wind-file ensemble: the 1000 files are parsed once and each case selects one.
-TEST(Binding, AirdropWindEnsemble) {
+// A generated wind: the power-law speed, its direction and the gust seed, the wind section
+// parsed again per case.
+TEST(Binding, AirdropGeneratedWinds) {
   const Campaign c = LoadCampaign(kExamples + "/monte_carlo/airdrop_winds.yaml");
   ExpectSameCases(c, 6);
 }
@@ -101,7 +104,7 @@ TEST(Binding, HuygensDensityScale) {
   ExpectSameCases(c, 6);
 }
 
-// Dragonfly: initial state, mass and inertia, the density scale, a wind ensemble, reference
+// Dragonfly: initial state, mass and inertia, the density scale, the wind scale, reference
 // area, damping and configuration coefficients, drag areas and fill constants, and a
 // pressure-sensor bias of an event trigger; simple and multi-body parachutes.
 TEST(Binding, DragonflyEveryDispersionKind) {
@@ -131,13 +134,55 @@ DISPERSIONS
     - {name: speed, final: probe.airspeed_m_s}
 )yaml";
 
+// The dispersions replace DISPERSIONS; a line "WIND<map>" in them becomes the deck's wind.
 Campaign PointMass(const std::string& name, const std::string& dispersions) {
   std::string text = kPointMass;
-  text.replace(text.find("DISPERSIONS"), 11, dispersions);
+  std::string disp = dispersions;
+  const size_t w = disp.find("WIND");
+  if (w != std::string::npos) {
+    text = "wind: " + disp.substr(w + 4) + text;
+    disp.erase(w);
+  }
+  text.replace(text.find("DISPERSIONS"), 11, disp);
   const fs::path dir = fs::path(::testing::TempDir()) / ("binding_" + name);
   fs::create_directories(dir);
   std::ofstream(dir / "deck.yaml") << text;
   return LoadCampaign((dir / "deck.yaml").string());
+}
+
+// A wind table from a file times a dispersed scale, with and without a gust field and a ground
+// taper (active at the 1 km flown) on it: the
+// table is read once and shared; negative factors are the compiler's invalid cases. A
+// wind-file ensemble (one file per case, each parsed once) in the same deck family.
+TEST(Binding, WindTableScaleAndEnsemble) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "binding_wind_scale";
+  fs::create_directories(dir);
+  std::ofstream(dir / "wind.csv") << "altitude [m], north [m/s], east [m/s]\n"
+                                     "0, 1, 2\n500, -3, 7\n2000, 4, 12\n";
+  std::ofstream(dir / "calm.csv") << "altitude [m], north [m/s], east [m/s]\n0, 0, 1\n2000, 0, 2\n";
+  for (const std::string gust : {"",
+                                 ", gust: {seed: 3, sigma: 2 m/s, correlation_length: 200 m,"
+                                 " top: 3 km}, ground_taper: 3 km"}) {
+    const Campaign c =
+        PointMass(gust.empty() ? "wind_scale" : "wind_scale_gust",
+                  "    - {path: wind.scale, normal: {mean: 1, sigma: 0.8}}\n"
+                  "WIND{model: table, file: ../binding_wind_scale/wind.csv, scale: 1.0" +
+                      gust + "}\n");
+    ExpectSameCases(c, 40);
+    const mc::Sampler sampler(c.spec.Inputs(), c.spec.correlations, c.spec.seed, c.spec.runs,
+                              c.spec.sampling);
+    const std::vector<char> active(1, 1);  // the worker keeps a reference
+    mc::CaseWorker w(*c.plan.models, sampler, c.spec.metrics, active);
+    int invalid = 0;
+    for (uint64_t k = 0; k < 40; ++k) invalid += w.Run(k).status == "invalid";
+    EXPECT_GT(invalid, 0);  // P(f < 0) = 11 %
+  }
+  const Campaign e =
+      PointMass("wind_files",
+                "    - {path: wind.file, ensemble: {files: [../binding_wind_scale/wind.csv,"
+                " ../binding_wind_scale/calm.csv]}}\n"
+                "WIND{model: table, file: ../binding_wind_scale/wind.csv}\n");
+  ExpectSameCases(e, 10);
 }
 
 // Masses below zero and flight-path angles beyond ±90°: the compiler rejects those cases, and

@@ -4,6 +4,7 @@
 # main, pressure sensor); every sigma is ASSUMED (the paper gives none; docs/dragonfly.md).
 # Means omitted = the scenario deck's value. Requirements: the paper's Table 1.
 output: {interval: 0.5 s}
+wind: {scale: 1.0}               # the DWE wind of ../titan.yaml times the dispersed factor
 monte_carlo:
   runs: 200
   seed: 2028
@@ -23,12 +24,14 @@ monte_carlo:
     - path: bodies[0].inertia
       multiply: {normal: {mean: 1, sigma: 0.03}, truncate: {min: 0.9, max: 1.1}}
       group: mass_properties
-    # Atmosphere: one density factor (pressure follows by Van der Waals) and the wind scale.
+    # Atmosphere: one density factor (pressure follows by Van der Waals) and a factor on the
+    # DWE zonal wind (the Dragonfly wind model, paper §III.D, Fig. 6, is not public: only the
+    # measured profile's magnitude is dispersed, ASSUMED sigma 30 %, truncated at 0 and 2).
     - path: atmosphere.scale.density
       normal: {mean: 1.0, sigma: 0.02}
       truncate: {min: 0.94, max: 1.06}
       group: atmosphere
-    - {path: "wind.file", ensemble: {files: "../winds/zonal_*.csv"}, group: atmosphere}
+    - {path: wind.scale, normal: {mean: 1.0, sigma: 0.3}, truncate: {min: 0, max: 2}, group: atmosphere}
     # Entry-vehicle aerodynamics: static coefficients (through the reference area), damping,
     # and the post-jettison axial force and spin torque.
     - path: bodies[0].reference.area

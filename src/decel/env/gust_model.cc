@@ -83,6 +83,13 @@ GustWind::GustWind(std::shared_ptr<const Wind> mean, const GustParams& p)
   }
 }
 
+GustWind GustWind::WithMean(std::shared_ptr<const Wind> mean) const {
+  if (!mean) throw std::invalid_argument("gust: no mean wind");
+  GustWind out = *this;
+  out.mean_ = std::move(mean);
+  return out;
+}
+
 Vec3 GustWind::Gust(double altitude) const {
   if (!(altitude >= bottom_ && altitude <= top_)) return Vec3::Zero();
   return Vec3(north_.empty() ? 0.0 : north_.Evaluate(altitude),

@@ -53,6 +53,12 @@ class GustWind final : public Wind {
   Vec3 VelocityNed(double altitude, double time, bool* out_of_range = nullptr) const override;
   std::string name() const override { return mean_->name() + "+gust"; }
 
+  /// The same gust field (copied, not regenerated) on another mean wind. Throws
+  /// std::invalid_argument on a null mean.
+  GustWind WithMean(std::shared_ptr<const Wind> mean) const;
+  /// The mean wind the gust is added to.
+  const std::shared_ptr<const Wind>& mean() const { return mean_; }
+
   /// The gust alone at altitude h [m], NED [m/s] (zero outside [bottom, top]).
   Vec3 Gust(double altitude) const;
   /// The grid step used [m].

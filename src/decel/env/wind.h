@@ -1,5 +1,6 @@
 // Wind models: velocity of the air relative to the planet-fixed frame, in local NED.
-// Implementations: wind_models.h (none, constant, altitude table, linear shear).
+// Implementations: wind_models.h (none, constant, altitude table, linear shear, power law,
+// ground taper), gust_model.h (a seeded gust field on any of them).
 #pragma once
 
 #include <string>

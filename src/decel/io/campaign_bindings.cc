@@ -14,7 +14,9 @@
 
 #include "decel/aero/coefficient_model.h"
 #include "decel/decelerator/parachute_element.h"
+#include "decel/env/gust_model.h"
 #include "decel/env/tabulated_atmosphere.h"
+#include "decel/env/wind_models.h"
 #include "decel/io/deck.h"
 #include "decel/io/deck_lookup.h"
 #include "decel/io/parse_bodies.h"
@@ -600,6 +602,38 @@ struct Binder {
           });
           if (!e->wind[i]) b.invalid = true;
           b.env.wind = e->wind[i];
+          b.system = true;
+        };
+        return true;
+      }
+      if (p.size() == 2 && is(1, "scale") && scalar_mode && HasKey(*section, "file")) {
+        // A file table's factor: the case's wind is the compiled table (shared, not read
+        // again) with the case's factor, under the same gust field if there is one. (An
+        // inline table's section is parsed again, below, as for any other of its inputs.)
+        for (const auto& other : spec.dispersions) {
+          if (other.path == "wind.file") return Fail(d, "the wind file is dispersed too");
+        }
+        // The compiled wind: [ground taper of] [gust on] the table (ParseWind's layers).
+        const auto taper =
+            std::dynamic_pointer_cast<const env::GroundTaperWind>(sys.environment().wind);
+        const auto& untapered = taper ? taper->inner() : sys.environment().wind;
+        const auto gust = std::dynamic_pointer_cast<const env::GustWind>(untapered);
+        const auto table =
+            std::dynamic_pointer_cast<const env::TableWind>(gust ? gust->mean() : untapered);
+        if (!table) return Fail(d, "the wind is not a table");
+        if (!Nominal(d, table->scale())) return false;
+        const double nominal = table->scale();
+        *apply = [table, gust, taper, nominal, d](CaseBlock& b, double v) {
+          const double f = Scalar(d, nominal, v);
+          if (!(f >= 0.0) || !std::isfinite(f)) {
+            b.invalid = true;  // the compiler's reason, for that case
+            return;
+          }
+          std::shared_ptr<const env::Wind> w =
+              std::make_shared<const env::TableWind>(table->WithScale(f));
+          if (gust) w = std::make_shared<const env::GustWind>(gust->WithMean(w));
+          if (taper) w = std::make_shared<const env::GroundTaperWind>(w, taper->height());
+          b.env.wind = std::move(w);
           b.system = true;
         };
         return true;

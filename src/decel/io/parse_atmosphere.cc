@@ -3,12 +3,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "decel/env/constant_atmosphere.h"
 #include "decel/env/exponential_atmosphere.h"
 #include "decel/env/gust_model.h"
 #include "decel/env/mil_std_210a.h"
@@ -22,6 +25,7 @@ namespace decel::io {
 namespace {
 
 constexpr Dimension kPerTime = dim::kNone / dim::kTime;  // wind shear [1/s]
+constexpr double kMaxSeed = 9007199254740992.0;          // 2^53
 
 std::string Lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
@@ -67,6 +71,45 @@ std::shared_ptr<const env::Atmosphere> ParseExponential(const MapReader& s) {
     return std::make_shared<const env::ExponentialAtmosphere>(p);
   } catch (const std::invalid_argument& e) {
     if (s.diag().size() == errors_before) s.Error("model", e.what());
+    return nullptr;
+  }
+}
+
+// `model: constant`: density and temperature, pressure optional (checked against the gas law).
+std::shared_ptr<const env::Atmosphere> ParseConstant(const MapReader& s,
+                                                     const env::Planet& planet) {
+  const size_t errors_before = s.diag().size();
+  env::ConstantAtmosphereParams p;
+  p.density = s.Quantity("density", dim::kDensity, std::nullopt, MapReader::Positive());
+  p.temperature = s.Quantity("temperature", dim::kTemperature, std::nullopt, MapReader::Positive());
+  p.pressure = s.OptionalQuantity("pressure", dim::kPressure, MapReader::Positive());
+  if (Lower(planet.name) != "earth" && !s.Has("molar_mass")) {
+    s.Error("molar_mass",
+            fmt::format("molar_mass is required for planet '{}' (the default, {:g} kg/mol, is "
+                        "Earth air)",
+                        planet.name, p.molar_mass));
+  } else {
+    p.molar_mass = s.Quantity("molar_mass", dim::kMolarMass, p.molar_mass, MapReader::Positive());
+  }
+  p.gamma = s.Number("gamma", p.gamma, MapReader::Range{1.0, std::nullopt, true});
+  if (s.diag().size() != errors_before) return nullptr;
+  if (p.pressure) {
+    const double gas_law = env::ConstantAtmosphere::GasLawPressure(p);
+    const double mismatch = std::abs(*p.pressure - gas_law) / gas_law;
+    if (!(mismatch <= env::ConstantAtmosphere::kPressureTolerance)) {
+      s.Error("pressure",
+              fmt::format("pressure {:g} Pa departs from the gas law by {:.3g} %: rho R T / M = "
+                          "{:g} Pa with density {:g} kg/m^3, temperature {:g} K, molar_mass {:g} "
+                          "kg/mol (at most {:g} % is allowed; leave pressure out to derive it)",
+                          *p.pressure, 100.0 * mismatch, gas_law, p.density, p.temperature,
+                          p.molar_mass, 100.0 * env::ConstantAtmosphere::kPressureTolerance));
+      return nullptr;
+    }
+  }
+  try {
+    return std::make_shared<const env::ConstantAtmosphere>(p);
+  } catch (const std::invalid_argument& e) {
+    s.Error("model", e.what());
     return nullptr;
   }
 }
@@ -191,7 +234,10 @@ std::shared_ptr<const env::Wind> ParseGust(const MapReader& g,
                                            std::shared_ptr<const env::Wind> mean) {
   const size_t errors_before = g.diag().size();
   env::GustParams p;
-  p.seed = static_cast<uint64_t>(g.Integer("seed"));
+  // A number >= 0 (below 2^53, so every integer is exact) whose integer part keys the stream:
+  // a campaign can disperse it like any number (e.g. uniform 0 .. 1e9).
+  p.seed = static_cast<uint64_t>(
+      std::floor(g.Number("seed", std::nullopt, MapReader::Range{0.0, kMaxSeed, false})));
   p.sigma = g.Quantity("sigma", dim::kSpeed, std::nullopt, MapReader::NonNegative());
   p.vertical_sigma = g.Quantity("vertical_sigma", dim::kSpeed, 0.0, MapReader::NonNegative());
   p.correlation_length =
@@ -217,6 +263,8 @@ std::shared_ptr<const env::Wind> ParseTableWind(const MapReader& s) {
       zonal ? std::vector<std::string>{"zonal", "meridional", "vertical"}
             : std::vector<std::string>{"north", "east", "down"};
   const size_t required = zonal ? 1 : 2;
+  // A factor on every component (a dispersible wind magnitude).
+  const double scale = s.Number("scale", 1.0, MapReader::NonNegative());
   std::vector<double> altitude;
   std::vector<std::optional<std::vector<double>>> comp(3);
   if (s.Has("file")) {
@@ -265,13 +313,44 @@ std::shared_ptr<const env::Wind> ParseTableWind(const MapReader& s) {
     if (!c) c = std::vector<double>(altitude.size(), 0.0);
   }
   try {
-    if (zonal) {
-      return std::make_shared<const env::TableWind>(
-          env::TableWind::FromZonal(altitude, *comp[0], *comp[1], *comp[2]));
-    }
-    return std::make_shared<const env::TableWind>(altitude, *comp[0], *comp[1], *comp[2]);
+    const env::TableWind table =
+        zonal ? env::TableWind::FromZonal(altitude, *comp[0], *comp[1], *comp[2])
+              : env::TableWind(altitude, *comp[0], *comp[1], *comp[2]);
+    return std::make_shared<const env::TableWind>(table.WithScale(scale));
   } catch (const std::invalid_argument& e) {
     s.Error(s.Has("file") ? "file" : "altitude", e.what());
+    return nullptr;
+  }
+}
+
+// `model: power_law`: V(h) = V_ref (h/h_ref)^alpha toward a fixed direction (env/wind_models.h).
+std::shared_ptr<const env::Wind> ParsePowerLaw(const MapReader& s) {
+  const size_t errors_before = s.diag().size();
+  env::PowerLawWindParams p;
+  p.speed_at_reference =
+      s.Quantity("speed_at_reference", dim::kSpeed, std::nullopt, MapReader::NonNegative());
+  p.reference_altitude =
+      s.Quantity("reference_altitude", dim::kLength, std::nullopt, MapReader::Positive());
+  p.exponent = s.Number("exponent", p.exponent, MapReader::NonNegative());
+  const bool to = s.Has("direction_to"), from = s.Has("direction_from");
+  if (to && from) {
+    s.Get("direction_to");
+    s.Get("direction_from");
+    s.Error("direction_from", "give direction_to or direction_from, not both");
+  } else if (!to && !from) {
+    s.Error("direction_to",
+            "the power-law wind needs direction_to (where it blows toward) or direction_from "
+            "(where it comes from), clockwise from north");
+  } else if (to) {
+    p.direction_to = s.Quantity("direction_to", dim::kAngle);
+  } else {
+    p.direction_to = s.Quantity("direction_from", dim::kAngle) + std::numbers::pi;
+  }
+  if (s.diag().size() != errors_before) return nullptr;
+  try {
+    return std::make_shared<const env::PowerLawWind>(p);
+  } catch (const std::invalid_argument& e) {
+    s.Error("model", e.what());
     return nullptr;
   }
 }
@@ -293,7 +372,7 @@ std::shared_ptr<const env::Atmosphere> ParseAtmosphere(const MapReader& section,
     return fallback;
   }
   const std::string model =
-      section.Choice("model", {"us1976", "exponential", "mil_std_210a", "table"});
+      section.Choice("model", {"us1976", "exponential", "mil_std_210a", "table", "constant"});
   std::shared_ptr<const env::Atmosphere> atm;
   if (model == "us1976") {
     atm = fallback;
@@ -308,6 +387,8 @@ std::shared_ptr<const env::Atmosphere> ParseAtmosphere(const MapReader& section,
     atm = std::make_shared<const env::MilStd210aAtmosphere>(d);
   } else if (model == "table") {
     atm = ParseTable(section);
+  } else if (model == "constant") {
+    atm = ParseConstant(section, planet);
   }
   return atm ? atm : fallback;
 }
@@ -315,7 +396,8 @@ std::shared_ptr<const env::Atmosphere> ParseAtmosphere(const MapReader& section,
 std::shared_ptr<const env::Wind> ParseWind(const MapReader& section) {
   auto none = std::make_shared<const env::NoWind>();
   if (!section.valid()) return none;
-  const std::string model = section.Choice("model", {"none", "constant", "linear_shear", "table"});
+  const std::string model =
+      section.Choice("model", {"none", "constant", "linear_shear", "table", "power_law"});
   std::shared_ptr<const env::Wind> wind;
   if (model == "none") {
     wind = none;
@@ -335,11 +417,18 @@ std::shared_ptr<const env::Wind> ParseWind(const MapReader& section) {
     wind = std::make_shared<const env::LinearShearWind>(v, g, h_ref);
   } else if (model == "table") {
     wind = ParseTableWind(section);
+  } else if (model == "power_law") {
+    wind = ParsePowerLaw(section);
   }
   if (!wind) wind = none;
   if (section.Has("gust")) {
     auto gusty = ParseGust(section.Map("gust"), wind);
     if (gusty) wind = gusty;
+  }
+  if (section.Has("ground_taper")) {
+    // The whole wind (mean and gust) brought linearly to zero at the ground.
+    const double h = section.Quantity("ground_taper", dim::kLength, 0.0, MapReader::Positive());
+    if (h > 0.0) wind = std::make_shared<const env::GroundTaperWind>(wind, h);
   }
   return wind;
 }
