@@ -58,7 +58,7 @@ GroundTaperWind::GroundTaperWind(std::shared_ptr<const Wind> inner, double heigh
 }
 
 Vec3 GroundTaperWind::VelocityNed(double altitude, double time, bool* out_of_range) const {
-  const Vec3 v = inner_->VelocityNed(altitude, time, out_of_range);
+  Vec3 v = inner_->VelocityNed(altitude, time, out_of_range);
   if (altitude >= height_) return v;
   // min(1, max(h, 0)/H) times the wind.
   return altitude > 0.0 ? Vec3(v * (altitude / height_)) : Vec3(Vec3::Zero());
