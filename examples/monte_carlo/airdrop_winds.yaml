@@ -6,7 +6,7 @@
 # a power-law mean wind (1/7 exponent, speed ~ N(6, 2) m/s at 1 km truncated at 0.5 m/s,
 # toward a uniformly random direction) plus a 1 m/s first-order Gauss-Markov turbulence with a
 # 300 m correlation length, its seed drawn per case, both brought linearly to zero over the
-# lowest 100 m (a sounding's zero surface row below its 100 m row). Run (about 4 min, 1 core):
+# lowest 100 m (a sounding's zero surface row below its 100 m row). Run (about 3 min, 1 core):
 #   build/release/decel mc examples/monte_carlo/airdrop_winds.yaml -o out/airdrop_winds
 include: ../dcldyn/heavy_cargo.yaml
 name: airdrop_winds
