@@ -135,7 +135,8 @@ class Campaign:
             out.append(r)
         return out
 
-    def convergence_of(self, metric: str) -> tuple[npt.NDArray[Any], ...] | None:
+    def convergence_of(self, metric: str) -> tuple[npt.NDArray[Any], npt.NDArray[Any],
+                                                   npt.NDArray[Any], npt.NDArray[Any]] | None:
         """(n, mean, ci95_low, ci95_high) of one metric from convergence.csv, or None."""
         c = self.convergence
         if not c or "metric" not in c:

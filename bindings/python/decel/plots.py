@@ -19,6 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import numpy.typing as npt  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Circle, Ellipse, Polygon, Rectangle  # noqa: E402
 
@@ -254,7 +255,7 @@ def _common_grid(curves, points=1200):
     return grid, vals
 
 
-def force_envelope(cases: Sequence[Tuple[Sequence[float], Sequence[float]]], unit: str = "N",
+def force_envelope(cases: Sequence[Tuple[npt.ArrayLike, npt.ArrayLike]], unit: str = "N",
                    quantity: str = "force", source: Optional[str] = None,
                    path: Optional[str] = None, title: Optional[str] = None,
                    show_cases: bool = True) -> Figure:
@@ -286,7 +287,7 @@ def force_envelope(cases: Sequence[Tuple[Sequence[float], Sequence[float]]], uni
     return _finish(fig, source, path, title or "Force time histories")
 
 
-def sigma_margin(values: Sequence[float], limit: float, kind: str = "max",
+def sigma_margin(values: npt.ArrayLike, limit: float, kind: str = "max",
                  percentile: Optional[float] = None) -> float:
     """Standard deviations between the relevant percentile of ``values`` and a requirement
     limit, positive when the requirement is met (Dragonfly Figs. 15-17; the same definition
@@ -345,21 +346,21 @@ def violin(metrics, label: str, unit: str = "", requirement: Optional[float] = N
     return _finish(fig, source, path, title or f"{label}: {pct} (black), σ margin on top")
 
 
-def confidence_ellipse(x: Sequence[float], y: Sequence[float], confidence: float = 0.95
+def confidence_ellipse(x: npt.ArrayLike, y: npt.ArrayLike, confidence: float = 0.95
                        ) -> Tuple[Tuple[float, float], float, float, float]:
     """(center, semi-major, semi-minor, clock angle [deg from +y toward +x]) of the
     ``confidence`` ellipse of normal points: semi-axes sqrt(-2 ln(1-p) λ_i) of the sample
     covariance (the χ² quantile with 2 degrees of freedom is exactly -2 ln(1-p))."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    ok = np.isfinite(x) & np.isfinite(y)
-    x, y = x[ok], y[ok]
-    c = np.cov(np.vstack([x, y]))
+    xa, ya = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(xa) & np.isfinite(ya)
+    xa, ya = xa[ok], ya[ok]
+    c = np.cov(np.vstack([xa, ya]))
     lam, vec = np.linalg.eigh(c)
     k = -2.0 * math.log(1.0 - confidence)
     a, b = math.sqrt(k * max(lam[1], 0.0)), math.sqrt(k * max(lam[0], 0.0))
     vx, vy = vec[0, 1], vec[1, 1]
     clock = math.degrees(math.atan2(vx, vy)) % 180.0
-    return (float(x.mean()), float(y.mean())), a, b, clock
+    return (float(xa.mean()), float(ya.mean())), a, b, clock
 
 
 def _in_region(x, y, box):
@@ -409,22 +410,22 @@ def footprint(points, unit: str = "km", target=None, confidence: float = 0.95,
     return _finish(fig, source, path, title or "Footprint")
 
 
-def meatball(x: Sequence[float], y: Sequence[float], radius: float, unit: str = "m",
+def meatball(x: npt.ArrayLike, y: npt.ArrayLike, radius: float, unit: str = "m",
              target: Tuple[float, float] = (0.0, 0.0), rings: Optional[Sequence[float]] = None,
              xlabel: str = "east", ylabel: str = "north", source: Optional[str] = None,
              path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """DCLDYN "meat ball" plot (Fig. 3): every landing point drawn as a translucent disk of the
     given radius (so dense regions darken), the target, and range rings about it with the
     percent of points inside each."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    ok = np.isfinite(x) & np.isfinite(y)
-    x, y = x[ok], y[ok]
+    xa, ya = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(xa) & np.isfinite(ya)
+    xa, ya = xa[ok], ya[ok]
     fig, ax = plt.subplots(figsize=(6.4, 6.0))
-    for xi, yi in zip(x, y):
+    for xi, yi in zip(xa, ya):
         ax.add_patch(Circle((xi, yi), radius, color="C0", alpha=0.25, lw=0))
     tx, ty = target
     ax.plot([tx], [ty], "k+", ms=14, mew=2, label="target")
-    r = np.hypot(x - tx, y - ty)
+    r = np.hypot(xa - tx, ya - ty)
     if rings is None and r.size:
         rings = [np.percentile(r, 50), np.percentile(r, 95)]
     for k, rr in enumerate(rings or []):
@@ -439,11 +440,12 @@ def meatball(x: Sequence[float], y: Sequence[float], radius: float, unit: str = 
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper right")
     return _finish(fig, source, path,
-                   title or f"Landing points ({x.size} cases, disks of radius {radius:g} {unit})")
+                   title or f"Landing points ({xa.size} cases, disks of radius {radius:g} {unit})")
 
 
-def running_mean_ci(values: Sequence[float], confidence: float = 0.95
-                    ) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def running_mean_ci(values: npt.ArrayLike, confidence: float = 0.95
+                    ) -> Tuple[npt.NDArray[np.int_], npt.NDArray[np.float64],
+                               npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """(n, mean, lower, upper): running mean of the first n values and its normal-theory
     confidence interval mean ± z s/√n, n = 2..N."""
     v = np.asarray(values, float)
@@ -460,14 +462,15 @@ def running_mean_ci(values: Sequence[float], confidence: float = 0.95
     return n[1:], mean[1:], (mean - half)[1:], (mean + half)[1:]
 
 
-def convergence(n, mean, lower, upper, label: str, unit: str = "",
+def convergence(n: npt.ArrayLike, mean: npt.ArrayLike, lower: npt.ArrayLike,
+                upper: npt.ArrayLike, label: str, unit: str = "",
                 source: Optional[str] = None, path: Optional[str] = None,
                 title: Optional[str] = None) -> Figure:
     """Mean and its confidence interval against the number of samples (Dragonfly Fig. 14)."""
     fig, ax = plt.subplots(figsize=(6.8, 3.8))
-    n = np.asarray(n, float)
-    ax.fill_between(n, lower, upper, color="C0", alpha=0.25, label="95% CI of the mean")
-    ax.plot(n, mean, color="C0", lw=1.4, label="mean")
+    na = np.asarray(n, float)
+    ax.fill_between(na, lower, upper, color="C0", alpha=0.25, label="95% CI of the mean")
+    ax.plot(na, mean, color="C0", lw=1.4, label="mean")
     ax.set_xscale("log")
     ax.set_xlabel("number of samples")
     ax.set_ylabel(f"{label} [{unit or '-'}]")
@@ -691,14 +694,15 @@ def body_panels(hist, body: str, columns: Sequence[Tuple[str, float, float]],
 def deployment_window(hist, parachute: str, t0: float, t1: float,
                       force_columns: Sequence[str],
                       events: Sequence[Tuple[str, float, bool]] = (),
-                      markers: Sequence[Tuple[str, float, float]] = (),
+                      markers: Sequence[Tuple[str, Optional[float], Optional[float]]] = (),
                       drag_area_column: Optional[str] = None,
                       qbar_column: Optional[str] = None, source: Optional[str] = None,
                       path: Optional[str] = None, title: Optional[str] = None) -> Figure:
     """One parachute's deployment, zoomed on [t0, t1]: the connector forces (riser thick, bridle
-    legs thin) with the load metrics as markers (``markers``: (label, time, force); the metrics
-    are taken at every integrator step, the lines only at history rows), and below the canopy's
-    drag area with the vehicle's dynamic pressure on a second axis."""
+    legs thin) with the load metrics as markers (``markers``: (label, time, force), a marker
+    with a None time or force not drawn; the metrics are taken at every integrator step, the
+    lines only at history rows), and below the canopy's drag area with the vehicle's dynamic
+    pressure on a second axis."""
     t = hist.time
     sel = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
     lower = (drag_area_column and drag_area_column in hist) or \
@@ -777,7 +781,7 @@ def reference_comparison(x_run, y_run, x_ref, y_ref, xlabel: str, ylabel: str,
     return _finish(fig, source, path, title)
 
 
-def reference_difference(x_run, y_run, x_ref, y_ref) -> np.ndarray:
+def reference_difference(x_run, y_run, x_ref, y_ref) -> npt.NDArray[np.float64]:
     """run − reference at each reference abscissa: the run's finite samples (sorted by x)
     interpolated linearly; NaN outside the run's range."""
     x_run, y_run = np.asarray(x_run, float), np.asarray(y_run, float)

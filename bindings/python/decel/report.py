@@ -20,7 +20,7 @@ import math
 import os
 import re
 import sys
-from typing import Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -372,7 +372,8 @@ def _split_header(cell: str) -> Tuple[str, str]:
 
 def _read_table(path: str) -> Tuple[List[Tuple[str, str]], np.ndarray]:
     """A Decel CSV table: '#' comment lines, a header row of 'name [unit]' cells, numbers."""
-    header, rows = None, []
+    header: Optional[List[Tuple[str, str]]] = None
+    rows: List[List[float]] = []
     with open(path, encoding="utf-8") as f:
         for line in f:
             s = line.strip()
@@ -545,15 +546,15 @@ def _metric_unit(key: str) -> str:
     """The printable unit of a metric from its suffix (`snatch_energy_J` -> J, `mach` -> '')."""
     for suffix in sorted(set(METRIC_UNITS) | set(UNIT_SUFFIXES), key=len, reverse=True):
         if key.endswith("_" + suffix):
-            return METRIC_UNITS.get(suffix) or UNIT_SUFFIXES.get(suffix, suffix)
+            return METRIC_UNITS.get(suffix) or UNIT_SUFFIXES.get(suffix) or suffix
     return ""
 
 
 # --- the run's structure --------------------------------------------------------------------
 def _run_bodies(r, summary: dict) -> List[str]:
     si = (summary.get("resolved_inputs") or {}).get("si") or {}
-    names = [b.get("name") for b in si.get("bodies") or [] if isinstance(b, dict)]
-    names = [n for n in names if n and f"{n}.altitude_m" in r]
+    listed = [b.get("name") for b in si.get("bodies") or [] if isinstance(b, dict)]
+    names = [n for n in listed if n and f"{n}.altitude_m" in r]
     return names or [b for b in r.bodies if f"{b}.altitude_m" in r]
 
 
@@ -827,7 +828,8 @@ def _landing_section(r, s: dict, bodies: List[str], primary: Optional[str]) -> s
                      _fmt(math.hypot(vn, ve) if vn is not None and ve is not None else None,
                           4),
                      _fmt(lat1, 9), _fmt(lon1, 10), _fmt(north, 6), _fmt(east, 6),
-                     _fmt(math.hypot(north, east) if north is not None else None, 6)])
+                     _fmt(math.hypot(north, east)
+                          if north is not None and east is not None else None, 6)])
     if not rows:
         return ""
     note = ("Final row of each body's history. Drift from the body's first row: north = "
@@ -1149,7 +1151,8 @@ def campaign_report(folder: str) -> str:
     nfail = int(np.sum(status == "failed"))
     reqs = c.requirements()
     failed_reqs = [r for r in reqs if r.get("pass") is False]
-    fp = s.get("footprint") if isinstance(s.get("footprint"), dict) else {}
+    fp_json = s.get("footprint")
+    fp: Dict[str, Any] = fp_json if isinstance(fp_json, dict) else {}
     fp_fail = fp.get("pass") is False
     overall = ("requirements not met" if failed_reqs or fp_fail else
                f"{nfail} failed cases" if nfail else "all requirements met" if reqs else
@@ -1163,7 +1166,7 @@ def campaign_report(folder: str) -> str:
         ("status", _badge("failed" if failed_reqs or fp_fail else
                           "warn" if nfail else "completed", overall))])
     sections = []
-    counts = {}
+    counts: Dict[str, int] = {}
     for st in status:
         counts[st] = counts.get(st, 0) + 1
     sections.append("<section><h2>Cases</h2>" + _table(
@@ -1233,10 +1236,10 @@ def campaign_report(folder: str) -> str:
         figs.append(_figure(plots.footprint({name: (e, nn)}, unit="km", target=box, source=src),
                             f"Footprint in the local east/north frame ({origin}) with the 95 % "
                             "confidence ellipse" + (" and the target box." if box else ".")))
-        r = np.hypot(e - np.nanmean(e), nn - np.nanmean(nn))
-        figs.append(_figure(plots.meatball(e, nn, radius=max(float(np.nanpercentile(r, 95)) / 30.0,
-                                                             1e-6),
-                                           unit="km", target=(0.0, 0.0), source=src),
+        dist = np.hypot(e - np.nanmean(e), nn - np.nanmean(nn))
+        radius = max(float(np.nanpercentile(dist, 95)) / 30.0, 1e-6)
+        figs.append(_figure(plots.meatball(e, nn, radius=radius, unit="km", target=(0.0, 0.0),
+                                           source=src),
                             "Landing points (DCLDYN meat-ball plot) about the footprint origin "
                             "with the 50 % and 95 % radii."))
     sens = s.get("regression_sensitivity")
