@@ -116,6 +116,10 @@ output: {interval: 1 s}
 end_time: 5 s
 )yaml");
   ASSERT_EQ(o.r.status, sim::RunStatus::kCompleted) << o.r.reason;
+  // The simple canopy open from the start never has a body of its own: no columns for one,
+  // but its own (drag, drag area) are there.
+  EXPECT_FALSE(HasColumn(o.h, "main.altitude_m"));
+  EXPECT_TRUE(HasColumn(o.h, "main.drag_N"));
   for (size_t row = 0; row < o.h.rows(); ++row) {
     EXPECT_NEAR(o.h.at(row, "payload.parachute_force_down_N"), -m * g, 1e-8 * m * g);
     EXPECT_NEAR(o.h.at(row, "payload.parachute_force_north_N"), 0.0, 1e-12);

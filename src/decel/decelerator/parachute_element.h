@@ -131,6 +131,9 @@ class ParachuteElement : public dynamics::Element {
   void PlaceInitialState(const dynamics::System& sys, double t, double* x) const override;
   bool StateInert(size_t k, const dynamics::DiscreteState& d) const override;
   bool MovesBody(size_t body, const dynamics::DiscreteState& d) const override;
+  bool BodyNeverActive(size_t body) const override {
+    return body == c_.body && c_.deployed_at_start && RidesWithVehicle();
+  }
   void AddBodyMass(size_t body, const double* x, const dynamics::DiscreteState& d,
                    double* mass) const override;
   void AddLoads(const dynamics::EvalContext& c, dynamics::BodyLoads& loads,

@@ -116,6 +116,9 @@ class Element {
   /// True if the element moves the states of `body` under d though the body is inactive (a
   /// parachute pack while it deploys).
   virtual bool MovesBody(size_t /*body*/, const DiscreteState&) const { return false; }
+  /// True if `body` is the element's own and never becomes active in any run (a simple canopy
+  /// open from the start, which rides with its vehicle): it has no history columns.
+  virtual bool BodyNeverActive(size_t /*body*/) const { return false; }
   /// Adds to the mass of `body` [kg] what the element moves onto or off it (lines paid out).
   virtual void AddBodyMass(size_t /*body*/, const double* /*x*/, const DiscreteState&,
                            double* /*mass*/) const {}

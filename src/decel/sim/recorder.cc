@@ -210,7 +210,10 @@ std::vector<size_t> WrittenQuantities(const dynamics::Body& b) {
 Recorder::Recorder(const Model& model) : model_(model) {
   columns_.push_back("time_s");
   for (const auto& b : model.system.bodies()) {
-    written_.push_back(WrittenQuantities(b));
+    const size_t i = written_.size();
+    bool never = false;
+    for (const auto& e : model.system.elements()) never = never || e->BodyNeverActive(i);
+    written_.push_back(never ? std::vector<size_t>{} : WrittenQuantities(b));
     for (size_t q : written_.back()) columns_.push_back(b.name + "." + BodyQuantityNames()[q]);
   }
   for (const auto& e : model.system.elements()) {
