@@ -1,8 +1,10 @@
 // Bad decks: every kind of problem gives `FILE:LINE:COL: error: key.path: message`, all of
 // them at once, and no model.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -30,6 +32,13 @@ end_time: 10 s
 // Diagnostics of a deck text ("" if it compiles).
 std::string Errors(const std::string& text) {
   return test_support::DeckErrors(text, "test.yaml", "/tmp");
+}
+
+// A new folder of its own under the system's temporary folder (tests run in parallel).
+std::string UniqueDir() {
+  std::string templ = (std::filesystem::temp_directory_path() / "decel_deck_XXXXXX").string();
+  EXPECT_NE(mkdtemp(templ.data()), nullptr);
+  return templ;
 }
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
@@ -265,13 +274,89 @@ TEST(DeckErrors, HistoryRowsAreBounded) {
 TEST(DeckErrors, IncludeListOutlivesItsYamlNode) {
   // A list `include: [a, b]` was read through a reference into a temporary (undefined
   // behaviour that AddressSanitizer reports as stack-use-after-scope); both files merge.
-  const std::string dir = std::filesystem::temp_directory_path() / "decel_include_list";
-  std::filesystem::create_directories(dir);
+  const std::string dir = UniqueDir();
   { std::ofstream(dir + "/env.yaml") << "atmosphere: {model: us1976}\n"; }
   { std::ofstream(dir + "/t.yaml") << "end_time: 10 s\n"; }
   std::string text = Replace(kGood, "atmosphere: {model: us1976}\n", "");
   text = Replace(text, "end_time: 10 s\n", "include: [env.yaml, t.yaml]\n");
   EXPECT_EQ(test_support::DeckErrors(text, "test.yaml", dir), "");
+}
+
+// Limits (docs/deck.md, "Limits"): each is one located error, found before anything is built.
+TEST(DeckErrors, AliasBombIsRefused) {
+  // Nine levels of eight aliases to the level below: 8^9 = 134 million values from 500 bytes
+  // (it took 16 s and 5.7 GB at seven levels before the limit).
+  std::string text = "name: bomb\na0: &a0 [x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 9; ++i) {
+    text += fmt::format("a{}: &a{} [", i, i);
+    for (int k = 0; k < 8; ++k) text += fmt::format("{}*a{}", k ? ", " : "", i - 1);
+    text += "]\n";
+  }
+  const std::string e = Errors(text);
+  EXPECT_NE(e.find("test.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("error: the deck has more than 1000000 values (after expanding aliases)"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << "one error, nothing about the missing keys: " << e;
+}
+TEST(DeckErrors, DeepNestingIsRefused) {
+  const std::string e = Errors(kGood + "extra: " + std::string(100, '[') + std::string(100, ']'));
+  EXPECT_NE(e.find("test.yaml:12:"), std::string::npos) << e;
+  EXPECT_NE(e.find("lists and maps nested more than 64 deep"), std::string::npos) << e;
+}
+TEST(DeckErrors, ListsOfBodiesAndParachutesAreBounded) {
+  std::string text = Replace(kGood, "end_time: 10 s", "parachutes:\n");
+  for (int i = 0; i < 5000; ++i) {
+    text += fmt::format(
+        "  - {{name: p{}, vehicle: ball, pack_mass: 1 kg, diameter: 1 m, line_length: 5 m,"
+        " connector: {{law: linear, k: 1e4 N/m}}, stages: [{{drag_area: 1 m^2}}]}}\n",
+        i);
+  }
+  std::string e = Errors(text + "end_time: 10 s\n");
+  EXPECT_NE(e.find("test.yaml:13:3: error: parachutes: 5000 items: at most 100 are allowed here"),
+            std::string::npos)
+      << e.substr(0, 2000);
+  text = "planet: {shape: flat, gravity: {model: constant, g: 9.8 m/s^2}}\nbodies:\n";
+  for (int i = 0; i < 5000; ++i) {
+    text += fmt::format("  - {{name: b{}, type: point_mass, mass: 1 kg}}\n", i);
+  }
+  e = Errors(text + "end_time: 1 s\n");
+  EXPECT_NE(e.find("test.yaml:3:3: error: bodies: 5000 items: at most 100 are allowed here"),
+            std::string::npos)
+      << e.substr(0, 2000);
+}
+TEST(DeckErrors, EmptyOrTruncatedDeckIsLocated) {
+  EXPECT_EQ(Errors(""), "test.yaml:1:1: error: the deck is empty: expected a map of keys");
+  EXPECT_EQ(Errors("# nothing but a comment\n\n"),
+            "test.yaml:1:1: error: the deck is empty: expected a map of keys");
+  EXPECT_EQ(Errors("- a\n- b\n"), "test.yaml:1:1: error: a deck is a map of keys, not a list");
+  // Cut after a key: the empty value is located at its key, not at 0:0.
+  const std::string e = Errors(kGood.substr(0, kGood.find("atmosphere:")) + "atmosphere:");
+  EXPECT_NE(e.find("test.yaml:3:1: error: atmosphere: expected a map of keys but found nothing"),
+            std::string::npos)
+      << e;
+}
+TEST(DeckErrors, IncludeOfADeviceFolderOrHugeFileIsRefused) {
+  const std::string dir = UniqueDir();
+  const std::string deck = kGood + "include: ";
+  std::string e = test_support::DeckErrors(deck + "/dev/zero\n", "test.yaml", dir);
+  EXPECT_EQ(e,
+            "test.yaml:12:1: error: include: '/dev/zero': not a regular file (a deck is a YAML "
+            "text file)");
+  e = test_support::DeckErrors(deck + ".\n", "test.yaml", dir);
+  EXPECT_NE(e.find("test.yaml:12:1: error: include: '" + dir + "/': not a regular file"),
+            std::string::npos)
+      << e;
+  // A sparse file one byte over the limit: refused from its size, without reading it.
+  { std::ofstream(dir + "/huge.yaml") << "a: b\n"; }
+  std::filesystem::resize_file(dir + "/huge.yaml", (std::uintmax_t{64} << 20) + 1);
+  e = test_support::DeckErrors(deck + "huge.yaml\n", "test.yaml", dir);
+  EXPECT_NE(e.find("test.yaml:12:1: error: include: '" + dir +
+                   "/huge.yaml' is 67108865 bytes: "
+                   "the deck and its includes may hold at most 64 MiB"),
+            std::string::npos)
+      << e;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ std::vector<decelerator::Parachute> CompileParachutes(const MapReader& top, Deck
   // Parachutes: each brings its own body (a point mass, or a multi-body 6-DOF canopy), inactive
   // until deployment.
   std::vector<decelerator::Parachute> chutes;
-  for (const auto& pr : top.MapList("parachutes")) {
+  for (const auto& pr : top.MapList("parachutes", false, kMaxParachutes)) {
     if (!pr.valid()) continue;
     decelerator::Parachute c;
     // Kept even when it has errors (the deck then fails anyway), so that actions naming it

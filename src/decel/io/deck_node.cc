@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 namespace decel::io {
 namespace fs = std::filesystem;
@@ -17,9 +16,12 @@ namespace {
 struct LoadContext {
   Diagnostics* diag;
   std::vector<std::string> stack;  // files being loaded (cycle detection)
+  size_t bytes = 0;                // text read so far, every file counted each time it is read
+  size_t nodes = 0;                // nodes built so far, an alias counted at every use
+  bool exceeded = false;           // a limit was hit: the tree is incomplete, stop building
 };
 
-DeckNode LoadFileImpl(const std::string& path, LoadContext& ctx, const SourceMark* from);
+DeckNode LoadFileImpl(const std::string& path, LoadContext& ctx, const SourceMark* from, int depth);
 
 void ErrorAtMark(Diagnostics& diag, const SourceMark& m, const std::string& path,
                  const std::string& msg) {
@@ -53,11 +55,34 @@ void MergeInto(DeckNode& base, DeckNode&& over) {
   base.base_dir = over.base_dir;
 }
 
+// Reports that a limit of deck_node.h is exceeded, once per load; the caller stops building.
+void ExceedLimit(LoadContext& ctx, const SourceMark& at, const std::string& path,
+                 const std::string& msg) {
+  if (!ctx.exceeded) ErrorAtMark(*ctx.diag, at, path, msg);
+  ctx.exceeded = true;
+}
+
+// `parent` is the mark of the key (or item) that holds y: yaml-cpp gives an empty value
+// (`key:` with nothing after it) no position of its own.
 DeckNode Convert(const YAML::Node& y, const std::shared_ptr<const std::string>& file,
-                 const std::string& base_dir, LoadContext& ctx) {
+                 const std::string& base_dir, LoadContext& ctx, const SourceMark& parent,
+                 int depth) {
   DeckNode n;
-  n.mark = MakeMark(file, y.Mark());
+  n.mark = y.Mark().is_null() ? parent : MakeMark(file, y.Mark());
   n.base_dir = base_dir;
+  if (ctx.exceeded) return n;
+  if (++ctx.nodes > kMaxDeckNodes) {
+    ExceedLimit(ctx, n.mark, "",
+                fmt::format("the deck has more than {} values (after expanding aliases and "
+                            "includes); it is refused to bound the memory it takes",
+                            kMaxDeckNodes));
+    return n;
+  }
+  if (depth > kMaxDeckDepth && (y.IsMap() || y.IsSequence())) {
+    ExceedLimit(ctx, n.mark, "",
+                fmt::format("lists and maps nested more than {} deep", kMaxDeckDepth));
+    return n;
+  }
   switch (y.Type()) {
     case YAML::NodeType::Scalar:
       n.kind = DeckNode::Kind::kScalar;
@@ -65,13 +90,16 @@ DeckNode Convert(const YAML::Node& y, const std::shared_ptr<const std::string>& 
       break;
     case YAML::NodeType::Sequence:
       n.kind = DeckNode::Kind::kSequence;
-      for (const auto& item : y) n.items.push_back(Convert(item, file, base_dir, ctx));
+      for (const auto& item : y) {
+        if (ctx.exceeded) break;
+        n.items.push_back(Convert(item, file, base_dir, ctx, n.mark, depth + 1));
+      }
       break;
     case YAML::NodeType::Map: {
       n.kind = DeckNode::Kind::kMap;
       std::vector<std::string> includes;
       SourceMark include_mark;
-      for (auto it = y.begin(); it != y.end(); ++it) {
+      for (auto it = y.begin(); it != y.end() && !ctx.exceeded; ++it) {
         std::string key = it->first.Scalar();
         SourceMark km = MakeMark(file, it->first.Mark());
         if (std::any_of(n.entries.begin(), n.entries.end(),
@@ -98,15 +126,16 @@ DeckNode Convert(const YAML::Node& y, const std::shared_ptr<const std::string>& 
           }
           continue;
         }
-        n.entries.emplace_back(key, Convert(it->second, file, base_dir, ctx));
+        n.entries.emplace_back(key, Convert(it->second, file, base_dir, ctx, km, depth + 1));
         n.key_marks.push_back(km);
       }
       if (!includes.empty()) {
         DeckNode merged;
         merged.kind = DeckNode::Kind::kMap;
         for (const auto& inc : includes) {
+          if (ctx.exceeded) break;
           fs::path p = fs::path(inc).is_absolute() ? fs::path(inc) : fs::path(base_dir) / inc;
-          DeckNode sub = LoadFileImpl(p.lexically_normal().string(), ctx, &include_mark);
+          DeckNode sub = LoadFileImpl(p.lexically_normal().string(), ctx, &include_mark, depth + 1);
           if (sub.kind == DeckNode::Kind::kNull) continue;
           if (!sub.IsMap()) {
             ErrorAtMark(*ctx.diag, include_mark, "include",
@@ -138,42 +167,127 @@ void AssignPaths(DeckNode& n, const std::string& path) {
   }
 }
 
+// Counts the values of a YAML tree into ctx.nodes, an alias at every use; true when the count
+// passes kMaxDeckNodes or the depth passes kMaxDeckDepth, with *at the place. Nothing is
+// allocated but the iterators, and the walk stops at the limit: a few hundred bytes of nested
+// aliases cost a million steps at most.
+bool CountNodes(const YAML::Node& y, LoadContext& ctx, int depth, YAML::Mark* at) {
+  if (++ctx.nodes > kMaxDeckNodes || (depth > kMaxDeckDepth && (y.IsMap() || y.IsSequence()))) {
+    *at = y.Mark();
+    return true;
+  }
+  if (y.IsSequence()) {
+    for (const auto& item : y) {
+      if (CountNodes(item, ctx, depth + 1, at)) return true;
+    }
+  } else if (y.IsMap()) {
+    for (auto it = y.begin(); it != y.end(); ++it) {
+      if (CountNodes(it->second, ctx, depth + 1, at)) return true;
+    }
+  }
+  return false;
+}
+
 DeckNode FromText(const std::string& text, const std::string& name, const std::string& base_dir,
-                  LoadContext& ctx) {
+                  LoadContext& ctx, const SourceMark& from, int depth) {
   auto file = std::make_shared<const std::string>(name);
+  ctx.bytes += text.size();
+  if (ctx.bytes > kMaxDeckBytes) {
+    ExceedLimit(ctx, from.file ? from : SourceMark{file, 1, 1}, "",
+                fmt::format("the deck and its includes exceed {} MiB", kMaxDeckBytes >> 20));
+    return DeckNode{};
+  }
   YAML::Node y;
+  const size_t nodes_before = ctx.nodes;
   try {
     y = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     ErrorAtMark(*ctx.diag, MakeMark(file, e.mark), "", fmt::format("malformed YAML: {}", e.msg));
     return DeckNode{};
   }
-  return Convert(y, file, base_dir, ctx);
+  // Counted before anything is built: a tree at the limit would itself take hundreds of MB.
+  if (YAML::Mark at; CountNodes(y, ctx, depth, &at)) {
+    const SourceMark m = at.is_null() ? SourceMark{file, 1, 1} : MakeMark(file, at);
+    if (ctx.nodes > kMaxDeckNodes) {
+      ExceedLimit(ctx, m, "",
+                  fmt::format("the deck has more than {} values (after expanding aliases); it is "
+                              "refused to bound the memory it takes",
+                              kMaxDeckNodes));
+    } else {
+      ExceedLimit(ctx, m, "",
+                  fmt::format("lists and maps nested more than {} deep", kMaxDeckDepth));
+    }
+    return DeckNode{};
+  }
+  ctx.nodes = nodes_before;
+  return Convert(y, file, base_dir, ctx, SourceMark{file, 1, 1}, depth);
 }
 
-DeckNode LoadFileImpl(const std::string& path, LoadContext& ctx, const SourceMark* from) {
+// Reads a deck file of at most kMaxDeckBytes. A folder, a device (/dev/zero), a FIFO or an
+// oversized file is refused before anything is read: reading it would not end, or not fit.
+std::optional<std::string> ReadDeckFile(const std::string& path, LoadContext& ctx,
+                                        const SourceMark* from) {
+  const auto fail = [&](const std::string& msg) {
+    if (from) {
+      ErrorAtMark(*ctx.diag, *from, "include", fmt::format("'{}': {}", path, msg));
+    } else {
+      ctx.diag->Add(Diagnostic{path, 0, 0, "", msg});
+    }
+    return std::nullopt;
+  };
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) return fail(from ? "cannot open" : "cannot open the deck file");
+  if (!fs::is_regular_file(st)) return fail("not a regular file (a deck is a YAML text file)");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return fail("cannot open");
+  if (size > kMaxDeckBytes - std::min(ctx.bytes, kMaxDeckBytes)) {
+    ExceedLimit(ctx, from ? *from : SourceMark{std::make_shared<const std::string>(path), 0, 0},
+                from ? "include" : "",
+                fmt::format("'{}' is {} bytes: the deck and its includes may hold at most {} MiB",
+                            path, size, kMaxDeckBytes >> 20));
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail(from ? "cannot open" : "cannot open the deck file");
+  // At most one byte more than the size seen (a file that grows meanwhile is cut, and the
+  // YAML error or the size check below says so).
+  std::string text(static_cast<size_t>(size) + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) return fail("read error");
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > size) return fail("the file changed while it was read");
+  return text;
+}
+
+DeckNode LoadFileImpl(const std::string& path, LoadContext& ctx, const SourceMark* from,
+                      int depth) {
   if (std::find(ctx.stack.begin(), ctx.stack.end(), path) != ctx.stack.end()) {
     ErrorAtMark(*ctx.diag, from ? *from : SourceMark{}, "include",
                 fmt::format("include cycle: '{}' includes itself", path));
     return DeckNode{};
   }
-  std::ifstream in(path);
-  if (!in) {
-    if (from) {
-      ErrorAtMark(*ctx.diag, *from, "include", fmt::format("cannot open '{}'", path));
-    } else {
-      ctx.diag->Add(Diagnostic{path, 0, 0, "", "cannot open the deck file"});
-    }
-    return DeckNode{};
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::optional<std::string> text = ReadDeckFile(path, ctx, from);
+  if (!text) return DeckNode{};
   ctx.stack.push_back(path);
   std::string dir = fs::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
-  DeckNode n = FromText(ss.str(), path, dir, ctx);
+  DeckNode n = FromText(*text, path, dir, ctx, from ? *from : SourceMark{}, depth);
   ctx.stack.pop_back();
   return n;
+}
+
+// The whole deck must be a map of keys; an empty file (or only comments) is said so at its
+// first line rather than by every section it lacks.
+void CheckRoot(const DeckNode& n, const std::string& name, LoadContext& ctx) {
+  if (!ctx.diag->empty() || n.IsMap()) return;
+  if (n.kind == DeckNode::Kind::kNull) {
+    ctx.diag->Add(Diagnostic{name, 1, 1, "", "the deck is empty: expected a map of keys"});
+  } else {
+    ErrorAtMark(
+        *ctx.diag, n.mark, "",
+        fmt::format("a deck is a map of keys, not {}", n.IsScalar() ? "a single value" : "a list"));
+  }
 }
 
 size_t EditDistance(const std::string& a, const std::string& b) {
@@ -221,7 +335,9 @@ const DeckNode* DeckNode::Find(const std::string& key) const {
 
 DeckNode LoadDeckFile(const std::string& path, Diagnostics& diag) {
   LoadContext ctx{&diag, {}};
-  DeckNode n = LoadFileImpl(path, ctx, nullptr);
+  DeckNode n = LoadFileImpl(path, ctx, nullptr, 0);
+  if (ctx.exceeded) return DeckNode{};  // incomplete: nothing else is reported about it
+  CheckRoot(n, path, ctx);
   AssignPaths(n, "");
   return n;
 }
@@ -229,7 +345,9 @@ DeckNode LoadDeckFile(const std::string& path, Diagnostics& diag) {
 DeckNode LoadDeckText(const std::string& text, const std::string& name, const std::string& base_dir,
                       Diagnostics& diag) {
   LoadContext ctx{&diag, {}};
-  DeckNode n = FromText(text, name, base_dir, ctx);
+  DeckNode n = FromText(text, name, base_dir, ctx, SourceMark{}, 0);
+  if (ctx.exceeded) return DeckNode{};
+  CheckRoot(n, name, ctx);
   AssignPaths(n, "");
   return n;
 }
@@ -483,7 +601,8 @@ MapReader MapReader::Map(const std::string& key, bool required) const {
   return MapReader(Get(key, required), diag_);
 }
 
-std::vector<MapReader> MapReader::MapList(const std::string& key, bool required) const {
+std::vector<MapReader> MapReader::MapList(const std::string& key, bool required,
+                                          size_t max_items) const {
   std::vector<MapReader> out;
   const DeckNode* n = Get(key, required);
   if (!n) return out;
@@ -491,7 +610,15 @@ std::vector<MapReader> MapReader::MapList(const std::string& key, bool required)
     AddError(*diag_, *n, fmt::format("expected a list but found {}", KindName(n->kind)));
     return out;
   }
-  for (const auto& item : n->items) out.emplace_back(&item, diag_);
+  if (n->items.size() > max_items) {
+    // The first max_items are still read (names the rest of the deck refers to then resolve
+    // as far as they can); the deck fails on this error.
+    AddError(*diag_, *n,
+             fmt::format("{} items: at most {} are allowed here", n->items.size(), max_items));
+    MarkAllRead(*n);
+  }
+  const size_t count = std::min(n->items.size(), max_items);
+  for (size_t i = 0; i < count; ++i) out.emplace_back(&n->items[i], diag_);
   return out;
 }
 

@@ -54,11 +54,30 @@ struct DeckNode {
   bool IsSequence() const { return kind == Kind::kSequence; }
 };
 
+/// Limits on what a deck may hold, so that no input exhausts the machine (docs/deck.md,
+/// "Limits"). Each exceeded limit is one located error and nothing is built from the deck.
+/// Text read: the deck file and every file it includes, each counted every time it is read.
+inline constexpr size_t kMaxDeckBytes = size_t{64} << 20;
+/// Values (scalars, lists, maps) after expanding YAML aliases and includes: an alias is
+/// counted at every place it is used (a few hundred bytes of nested aliases would otherwise
+/// expand to billions of values).
+inline constexpr size_t kMaxDeckNodes = 1'000'000;
+/// Depth of nested lists and maps, includes counting as one level.
+inline constexpr int kMaxDeckDepth = 64;
+/// Items of a list of maps read by MapReader::MapList (bodies, parachutes, events, ...),
+/// unless the caller sets its own limit.
+inline constexpr size_t kMaxListItems = 1000;
+/// Bodies and parachutes (each parachute adds a body): the integrators' dense Jacobian grows
+/// with the square of the state size (13 states per 6-DOF body).
+inline constexpr size_t kMaxBodies = 100;
+inline constexpr size_t kMaxParachutes = 100;
+
 /// Loads a YAML deck file into a tree, resolving includes:
 /// - a map with `include: FILE` (or a list of files) takes the included files' maps as
 ///   defaults; its own keys override (maps merge key by key, other values replace);
 /// - paths are relative to the file that names them.
-/// Malformed YAML, missing files and include cycles are reported into `diag`.
+/// Malformed YAML, missing files, include cycles, files that are not regular files (a device,
+/// a folder), a deck that is not a map of keys and the limits above are reported into `diag`.
 DeckNode LoadDeckFile(const std::string& path, Diagnostics& diag);
 
 /// Same, from YAML text (`name` is used as the file name in diagnostics; includes are
@@ -132,8 +151,10 @@ class MapReader {
   std::string Path(const std::string& key, bool required = true, bool must_exist = true) const;
   /// A nested map (null reader if absent and not required).
   MapReader Map(const std::string& key, bool required = false) const;
-  /// The items of a sequence of maps.
-  std::vector<MapReader> MapList(const std::string& key, bool required = false) const;
+  /// The items of a sequence of maps; more than `max_items` is an error (and only the first
+  /// `max_items` are returned).
+  std::vector<MapReader> MapList(const std::string& key, bool required = false,
+                                 size_t max_items = kMaxListItems) const;
 
   /// Adds an error located at key (or at this map if the key is absent).
   void Error(const std::string& key, const std::string& message) const;

@@ -96,7 +96,7 @@ BodyInit ParseInitial(const MapReader& r) {
 DeckBodies ParseBodies(const MapReader& top) {
   DeckBodies deck;
   std::vector<Body>& bodies = deck.bodies;
-  auto body_readers = top.MapList("bodies", true);
+  auto body_readers = top.MapList("bodies", true, kMaxBodies);
   if (body_readers.empty() && top.Has("bodies")) top.Error("bodies", "at least one body is needed");
   for (const auto& br : body_readers) {
     if (!br.valid()) continue;
