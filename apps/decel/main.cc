@@ -57,11 +57,15 @@ int Run(const std::string& deck, std::string out_dir, bool quiet) {
   }
   decel::sim::RunResult r;
   try {
+    const decel::io::OutputFolderLock lock(out_dir);  // held until the last file is in place
     decel::io::CsvHistoryWriter history((fs::path(out_dir) / "history.csv").string());
     r = decel::sim::Run(*d.model, &history);
     decel::io::WriteEventsCsv((fs::path(out_dir) / "events.csv").string(), r);
     decel::io::WriteFileAtomic((fs::path(out_dir) / "summary.json").string(),
                                decel::io::MakeSummary(d, r).dump(2) + "\n");
+  } catch (const decel::io::OutputFolderBusy& e) {
+    std::cerr << fmt::format("decel: {}; nothing was run\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << fmt::format("decel: cannot write outputs in '{}': {}\n", out_dir, e.what());
     return kExitBadInput;

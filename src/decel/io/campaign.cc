@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "decel/io/campaign_histories.h"
@@ -124,10 +127,25 @@ ojson Manifest(const Campaign& c, uint64_t shard_index, uint64_t shard_count) {
 constexpr CsvOptions kCasesCsv{.quotes = true};
 size_t FieldCount(const std::string& line) { return SplitCsvLine(line, kCasesCsv).size(); }
 
-uint64_t RecordCase(const std::string& line) { return std::stoull(line.substr(0, line.find(','))); }
+// The case number that starts a record, if it is one: decimal digits that fit in 64 bits.
+std::optional<uint64_t> ParseCase(const std::string& line) {
+  const char* b = line.data();
+  const char* e = b + line.find(',');
+  uint64_t k = 0;
+  const auto [ptr, ec] = std::from_chars(b, e, k);
+  if (ec != std::errc() || ptr != e || e == b) return std::nullopt;
+  return k;
+}
+// The case number of a record already checked (ScanRecords, RecordStream).
+uint64_t RecordCase(const std::string& line) {
+  return ParseCase(line).value_or(std::numeric_limits<uint64_t>::max());
+}
 
-// Streams cases.csv: checks the header, calls f(line) for each complete record (an interrupted
-// last line, or anything after it, is not a record) and returns the bytes they span.
+// Streams cases.csv: checks the header, calls f(line, line_number) for each complete record
+// and returns the bytes they span. A record is complete when it ends in a newline, has as many
+// fields as the header and starts with a digit; the first line that is not (an interrupted
+// write: only the last line can be one) ends the records, and it and anything after it are
+// not records. A header of another campaign, or one with CRLF line ends, is an error.
 template <class F>
 size_t ScanRecords(const fs::path& p, const std::string& header, F&& f) {
   CsvReader in(p.string(), kCasesCsv);
@@ -137,14 +155,22 @@ size_t ScanRecords(const fs::path& p, const std::string& header, F&& f) {
   const size_t fields = FieldCount(header);
   if (!in.Next(&r) || !r.terminated) return 0;
   if (line != header) {
-    throw std::runtime_error(
-        fmt::format("'{}' has another header: it belongs to another campaign", p.string()));
+    if (line == header + "\r") {
+      throw std::runtime_error(fmt::format(
+          "{}:1: the file has CRLF line ends (decel writes LF; was it edited or copied on "
+          "Windows?): convert it back, e.g. with dos2unix, to resume",
+          p.string()));
+    }
+    throw std::runtime_error(fmt::format(
+        "{}:1: the header differs from this campaign's columns (another campaign's file, or "
+        "an edited one)",
+        p.string()));
   }
   good = line.size() + 1;
   while (in.Next(&r) && r.terminated) {
     if (r.cells.size() != fields || line.empty() || line.find_first_not_of("0123456789") == 0)
       break;
-    f(line);
+    f(line, r.line);
     good += line.size() + 1;
   }
   return good;
@@ -202,6 +228,49 @@ std::string Record(const CampaignSpec& spec, const mc::CaseResult& r) {
   return line + "\n";
 }
 
+// The manifest.json of a folder to resume must be this campaign's. A missing or unreadable
+// one is said so, and a different one names the first field that differs.
+void CheckManifest(const fs::path& p, const std::string& expected) {
+  if (!fs::exists(p)) {
+    throw std::runtime_error(fmt::format(
+        "'{}' is missing: the folder holds a cases.csv but no campaign manifest; nothing was "
+        "resumed",
+        p.string()));
+  }
+  const std::string text = ReadText(p);
+  if (text == expected) return;
+  ojson on_file;
+  try {
+    on_file = ojson::parse(text);
+  } catch (const ojson::parse_error& e) {
+    throw std::runtime_error(fmt::format(
+        "'{}' is damaged (not valid JSON: {}); nothing was resumed", p.string(), e.what()));
+  }
+  const ojson want = ojson::parse(expected);
+  if (!on_file.is_object()) {
+    throw std::runtime_error(
+        fmt::format("'{}' is damaged (not a JSON object); nothing was resumed", p.string()));
+  }
+  for (const auto& [key, value] : want.items()) {
+    if (!on_file.contains(key)) {
+      throw std::runtime_error(fmt::format(
+          "'{}' is damaged or of another version (no '{}'); nothing was resumed", p.string(), key));
+    }
+    if (on_file[key] != value) {
+      throw std::runtime_error(fmt::format(
+          "'{}' does not match this campaign: its {} {}; nothing was resumed", p.string(), key,
+          key == "deck"
+              ? std::string("differs")
+              : fmt::format("is {}, this campaign's {}", on_file[key].dump(), value.dump())));
+    }
+  }
+  if (on_file != want) {
+    throw std::runtime_error(fmt::format(
+        "'{}' has fields this campaign's manifest has not; nothing was resumed", p.string()));
+  }
+  // The same JSON written differently (reformatted): the campaign is the same.
+}
+
 std::vector<char> ActiveMask(const CampaignSpec& s, const std::string& only) {
   std::vector<char> a(s.dispersions.size(), 1);
   if (only.empty()) return a;
@@ -255,6 +324,7 @@ CampaignOutcome RunCampaign(const Campaign& c0, const CampaignOptions& o) {
   if (o.seed) c.spec.seed = *o.seed;
   if (o.shard_count == 0 || o.shard_index >= o.shard_count) throw std::runtime_error("bad shard");
   fs::create_directories(o.out_dir);
+  const OutputFolderLock lock(o.out_dir);
   const fs::path dir(o.out_dir);
   const std::string manifest = Manifest(c, o.shard_index, o.shard_count).dump(2) + "\n";
   const std::string header = CasesHeader(c.spec);
@@ -263,23 +333,36 @@ CampaignOutcome RunCampaign(const Campaign& c0, const CampaignOptions& o) {
   // Cases already on file: one bit per case, so memory does not grow with records.
   std::vector<bool> done(c.spec.runs, false);
   if (o.resume && fs::exists(cases)) {
-    if (!fs::exists(dir / "manifest.json") || ReadText(dir / "manifest.json") != manifest) {
-      throw std::runtime_error(
-          fmt::format("'{}' holds another campaign (its manifest differs); "
-                      "nothing was resumed",
-                      o.out_dir));
-    }
-    const size_t keep = ScanRecords(cases, header, [&](const std::string& r) {
-      const uint64_t k = RecordCase(r);
-      if (k < done.size() && !done[k]) {
-        done[k] = true;
-        ++out.skipped;
+    CheckManifest(dir / "manifest.json", manifest);
+    // Every record is checked before anything runs: its case number in [0, runs), its seed
+    // the campaign's for that case, and no case twice (decel never writes one twice: a
+    // second record means an edited or concatenated file).
+    const size_t keep = ScanRecords(cases, header, [&](const std::string& r, int line) {
+      const std::optional<uint64_t> k = ParseCase(r);
+      const std::string at = fmt::format("{}:{}", cases.string(), line);
+      if (!k || *k >= done.size()) {
+        throw std::runtime_error(fmt::format(
+            "{}: case number '{}' is not one of this campaign's 0 to {}; nothing was resumed", at,
+            r.substr(0, r.find(',')), c.spec.runs - 1));
       }
+      const size_t a = r.find(',') + 1;
+      const std::string seed = r.substr(a, r.find(',', a) - a);
+      if (seed != std::to_string(mc::CaseSeed(c.spec.seed, *k))) {
+        throw std::runtime_error(
+            fmt::format("{}: case {} has seed {}, not this campaign's {}; nothing was resumed", at,
+                        *k, seed, mc::CaseSeed(c.spec.seed, *k)));
+      }
+      if (done[*k]) {
+        throw std::runtime_error(fmt::format(
+            "{}: case {} is recorded a second time (remove one of its records); nothing was "
+            "resumed",
+            at, *k));
+      }
+      done[*k] = true;
+      ++out.skipped;
     });
     fs::resize_file(cases, keep);  // drop an interrupted last line
-    if (keep == 0) {
-      std::ofstream(cases, std::ios::binary) << header << '\n';
-    }
+    if (keep == 0) WriteFileAtomic(cases.string(), header + "\n");
   } else {
     WriteFileAtomic((dir / "manifest.json").string(), manifest);
     WriteFileAtomic(cases.string(), header + "\n");
@@ -334,14 +417,14 @@ CampaignOutcome RunCampaign(const Campaign& c0, const CampaignOptions& o) {
     std::fclose(f);
     throw;
   }
-  std::fclose(f);
+  if (std::fclose(f) != 0) throw std::runtime_error("cannot write cases.csv");
   histories.reset();
   out.run = n_done;
   // Records are in case order unless a resume found a non-prefix set of cases on file; then
   // (only then) they are sorted in memory and rewritten.
   bool sorted = true;
   uint64_t prev = 0;
-  ScanRecords(cases, header, [&](const std::string& r) {
+  ScanRecords(cases, header, [&](const std::string& r, int) {
     const uint64_t k = RecordCase(r);
     if (out.records > 0 && k <= prev) sorted = false;
     prev = k;
@@ -352,7 +435,7 @@ CampaignOutcome RunCampaign(const Campaign& c0, const CampaignOptions& o) {
   });
   if (!sorted) {
     std::vector<std::string> recs;
-    ScanRecords(cases, header, [&](const std::string& r) { recs.push_back(r); });
+    ScanRecords(cases, header, [&](const std::string& r, int) { recs.push_back(r); });
     std::stable_sort(recs.begin(), recs.end(), [](const std::string& x, const std::string& y) {
       return RecordCase(x) < RecordCase(y);
     });
@@ -381,6 +464,7 @@ void MergeShards(const std::vector<std::string>& dirs, const std::string& out_di
   }
   // A k-way merge of the shards' (case-ordered) records, streamed to a temporary file.
   fs::create_directories(out_dir);
+  const OutputFolderLock lock(out_dir);
   const std::string cases = (fs::path(out_dir) / "cases.csv").string();
   std::ofstream out(cases + ".tmp", std::ios::binary);
   out << header << '\n';
@@ -408,9 +492,15 @@ void MergeShards(const std::vector<std::string>& dirs, const std::string& out_di
         fmt::format("{} case(s) missing, first {}: run the remaining shards or --resume them",
                     missing, first_missing));
   }
-  if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", cases));
+  if (!out) {
+    fs::remove(cases + ".tmp");
+    throw std::runtime_error(fmt::format("cannot write '{}'", cases));
+  }
   WriteFileAtomic((fs::path(out_dir) / "manifest.json").string(), Manifest(c, 0, 1).dump(2) + "\n");
-  fs::rename(cases + ".tmp", cases);
+  if (std::error_code ec; fs::rename(cases + ".tmp", cases, ec), ec) {
+    fs::remove(cases + ".tmp", ec);
+    throw std::runtime_error(fmt::format("cannot rename {}.tmp into place", cases));
+  }
   std::vector<std::string> h5;
   for (const auto& d : dirs) h5.push_back((fs::path(d) / "histories.h5").string());
   if (!MergeHistoryFiles(h5, c.spec.runs, (fs::path(out_dir) / "histories.h5").string())) {
@@ -432,7 +522,7 @@ std::pair<std::string, std::string> ReplayCase(const std::string& dir, uint64_t 
   const std::string fresh = Record(c.spec, worker.Run(k));
   std::string on_file;
   if (fs::exists(fs::path(dir) / "cases.csv")) {
-    ScanRecords(fs::path(dir) / "cases.csv", CasesHeader(c.spec), [&](const std::string& r) {
+    ScanRecords(fs::path(dir) / "cases.csv", CasesHeader(c.spec), [&](const std::string& r, int) {
       if (RecordCase(r) == k) on_file = r + "\n";
     });
   }
@@ -453,6 +543,7 @@ std::pair<std::string, std::string> ReplayCase(const std::string& dir, uint64_t 
   cd.tree = tree;
   cd.path = c.deck_file;
   fs::create_directories(out_dir);
+  const OutputFolderLock lock(out_dir);
   CsvHistoryWriter history((fs::path(out_dir) / "history.csv").string());
   const sim::RunResult r = sim::Run(*cd.model, &history);
   WriteEventsCsv((fs::path(out_dir) / "events.csv").string(), r);

@@ -1,8 +1,13 @@
 #include "decel/io/outputs.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <utility>
 
@@ -11,9 +16,46 @@
 namespace decel::io {
 namespace fs = std::filesystem;
 
+namespace {
+// Renames tmp to path; on failure removes tmp and throws.
+void RenameInto(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp, path, ec.message()));
+  }
+}
+}  // namespace
+
+OutputFolderLock::OutputFolderLock(const std::string& dir) {
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) {
+    throw std::runtime_error(
+        fmt::format("cannot open output folder '{}': {}", dir, std::strerror(errno)));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK) {
+      throw OutputFolderBusy(
+          fmt::format("output folder '{}' is in use by another decel process", dir));
+    }
+    throw std::runtime_error(
+        fmt::format("cannot lock output folder '{}': {}", dir, std::strerror(err)));
+  }
+}
+
+OutputFolderLock::~OutputFolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
 CsvHistoryWriter::CsvHistoryWriter(std::string path) : path_(std::move(path)) {
   file_ = std::fopen((path_ + ".tmp").c_str(), "wb");
-  if (!file_) throw std::runtime_error("cannot write " + path_ + ".tmp");
+  if (!file_) {
+    throw std::runtime_error(fmt::format("cannot write {}.tmp: {}", path_, std::strerror(errno)));
+  }
 }
 
 CsvHistoryWriter::~CsvHistoryWriter() {
@@ -21,6 +63,21 @@ CsvHistoryWriter::~CsvHistoryWriter() {
     std::fclose(file_);
     std::remove((path_ + ".tmp").c_str());
   }
+}
+
+void CsvHistoryWriter::Fail(const std::string& what) {
+  if (error_.empty()) {
+    error_ = fmt::format("{} {}.tmp: {}", what, path_, std::strerror(errno));
+  }
+  throw std::runtime_error(error_);
+}
+
+void CsvHistoryWriter::Flush() {
+  if (!error_.empty()) throw std::runtime_error(error_);
+  if (buf_.size() > 0 && std::fwrite(buf_.data(), 1, buf_.size(), file_) != buf_.size()) {
+    Fail("error writing");
+  }
+  buf_.clear();
 }
 
 void CsvHistoryWriter::Begin(const std::vector<std::string>& columns) {
@@ -33,24 +90,26 @@ void CsvHistoryWriter::Begin(const std::vector<std::string>& columns) {
 }
 
 void CsvHistoryWriter::Row(const double* v, size_t n) {
+  if (!error_.empty()) throw std::runtime_error(error_);
   for (size_t i = 0; i < n; ++i) {
     if (i) buf_.push_back(',');
     if (std::isfinite(v[i])) fmt::format_to(std::back_inserter(buf_), "{}", v[i]);
   }
   buf_.push_back('\n');
-  if (buf_.size() > (1u << 20)) {
-    std::fwrite(buf_.data(), 1, buf_.size(), file_);
-    buf_.clear();
-  }
+  if (buf_.size() > (1u << 20)) Flush();
 }
 
 void CsvHistoryWriter::End() {
   if (!file_) return;
-  std::fwrite(buf_.data(), 1, buf_.size(), file_);
-  buf_.clear();
-  std::fclose(file_);
-  file_ = nullptr;
-  fs::rename(path_ + ".tmp", path_);
+  Flush();
+  if (std::fflush(file_) != 0) Fail("error writing");
+  std::FILE* f = file_;
+  file_ = nullptr;  // closed below whatever happens; the destructor must not close it again
+  if (std::fclose(f) != 0) {
+    std::remove((path_ + ".tmp").c_str());
+    Fail("error closing");
+  }
+  RenameInto(path_ + ".tmp", path_);
 }
 
 nlohmann::json DeckToJson(const DeckNode& n) {
@@ -203,13 +262,17 @@ void WriteEventsCsv(const std::string& path, const sim::RunResult& r) {
 
 void WriteFileAtomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << text;
-    if (!out) throw std::runtime_error("error writing " + tmp);
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp, std::strerror(errno)));
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int err = errno;
+  // fclose flushes: a full disk may show only here.
+  if (std::fclose(f) != 0 || !written) {
+    const std::string why = std::strerror(written ? errno : err);
+    std::remove(tmp.c_str());
+    throw std::runtime_error(fmt::format("error writing {}: {}", tmp, why));
   }
-  fs::rename(tmp, path);
+  RenameInto(tmp, path);
 }
 
 }  // namespace decel::io
