@@ -389,6 +389,29 @@ class Runner {
     return true;
   }
 
+  // Why the step size fell below the smallest allowed (or is not a number): non-finite
+  // derivatives at t_, or in every trial step from t_, are named as the cause; otherwise the
+  // step collapsed on a finite but unresolvable right-hand side.
+  std::string CollapseReason(double h, bool nonfinite_trials) const {
+    static constexpr const char* kKinds[] = {"position", "velocity", "attitude", "rate"};
+    for (size_t j = 0; j < f0_.size(); ++j) {
+      if (!std::isfinite(f0_[j])) {
+        return fmt::format("the derivative of state {} (a {} state) is {} at t = {} s", j,
+                           kKinds[static_cast<size_t>(sys_.state_kind(j))], f0_[j], t_);
+      }
+    }
+    if (nonfinite_trials) {
+      return fmt::format(
+          "the derivatives are not finite in every trial step from t = {} s (the step was "
+          "reduced to {:.3g} s)",
+          t_, last_finite_h_);
+    }
+    double largest = 0.0;
+    for (double v : f0_) largest = std::max(largest, std::abs(v));
+    return fmt::format("step size collapsed to {} s at t = {} s (largest derivative {:.3g})", h, t_,
+                       largest);
+  }
+
   void Loop(RunResult& r) {
     const IntegratorSettings& s = m_.integrator;
     const bool rk4 = s.method == Method::kRk4;
@@ -418,7 +441,18 @@ class Runner {
     } else if (!rk4) {
       h = s.initial_step > 0.0 ? s.initial_step
                                : integ_->InitialStep(rhs_, t_, x_.data(), f0_.data(), s.max_step);
+      if (std::isnan(h)) {
+        Fail(r, fmt::format("the derivatives are not finite in the trial step from t = {} s that "
+                            "sizes the first step",
+                            t_));
+        return;
+      }
+      if (!(h > 0.0)) {
+        Fail(r, CollapseReason(h, false));
+        return;
+      }
     }
+    bool nonfinite_trials = false;  // the trial steps since the last accepted one had NaN errors
     const double t_eps = 1e-12 * std::max(1.0, std::abs(t_end));
     while (t_end - t_ > t_eps) {
       if (steps_ + rejected_ >= s.max_steps) {
@@ -456,13 +490,16 @@ class Runner {
       }
       if (!out.accepted) {
         ++rejected_;
+        nonfinite_trials = !std::isfinite(out.error);
+        if (std::isfinite(h)) last_finite_h_ = h;
         h = out.h_next;
         if (!(h >= std::max(s.min_step, 8.0 * kEps * std::abs(t_)))) {
-          Fail(r, fmt::format("step size collapsed to {} s at t = {} s", h, t_));
+          Fail(r, CollapseReason(h, nonfinite_trials));
           return;
         }
         continue;
       }
+      nonfinite_trials = false;
       if (!AllFinite(x1_)) {
         Fail(r, fmt::format("the state became non-finite in the step from t = {} s (h = {} s)", t_,
                             h));
@@ -524,7 +561,7 @@ class Runner {
       } else {
         h = out.h_next;
         if (!(h >= std::max(s.min_step, 8.0 * kEps * std::abs(t_))) && t_end - t_ > t_eps) {
-          Fail(r, fmt::format("step size collapsed to {} s at t = {} s", h, t_));
+          Fail(r, CollapseReason(h, false));
           return;
         }
       }
@@ -552,6 +589,7 @@ class Runner {
   std::vector<std::unique_ptr<dynamics::StepObserver>> observers_;
   std::vector<double> next_tick_;  ///< per despin controller: its next tick [s], NaN if idle
   double t_ = 0.0;
+  double last_finite_h_ = 0.0;  // the last finite trial step (CollapseReason)
   double last_row_time_ = -1e300;
   long next_output_ = 0;
   long steps_ = 0, rejected_ = 0, extra_evals_ = 0;
