@@ -1,14 +1,13 @@
-// A seeded mutation fuzz of the deck loader (docs/deck.md, "Limits"; fuzz/README.md has the
-// libFuzzer target). The corpus is every deck under examples/, copied with the files they
-// include and the tables they read into a private folder. Each mutant (a byte flipped,
-// inserted or removed, a line deleted, duplicated or swapped, a key renamed, a number or unit
-// replaced by an extreme one, a cut, an alias bomb, deep nesting, an include of a device, or
-// the same done to an included file or a CSV table) is loaded and compiled as `decel check`
-// does. The behaviour asserted: the loader returns a model or throws InputError and nothing
-// else, a model it returns is bounded (finite times, at most kMaxBodies bodies), and (under
-// the sanitize preset, .ci/run) no memory error or undefined behaviour on the way. The seed
-// and count are fixed, so a failure names a mutant that reproduces: DECEL_FUZZ_MUTANTS and
-// DECEL_FUZZ_SEED change them.
+// A seeded mutation fuzz of the deck loader (docs/deck.md, "Limits"). The corpus is every deck
+// under examples/, copied with the files they include and the tables they read into a private
+// folder. Each mutant (a byte flipped, inserted or removed, a line deleted, duplicated or swapped,
+// a key renamed, a number or unit replaced by an extreme one, a cut, an alias bomb, deep nesting,
+// an include of a device, or the same done to an included file or a CSV table) is loaded and
+// compiled as `decel check` does. The behaviour asserted: the loader returns a model or throws
+// InputError and nothing else, a model it returns is bounded (finite times, at most kMaxBodies
+// bodies), and (under the sanitize preset, .ci/run) no memory error or undefined behaviour on the
+// way. The seed and count are fixed, so a failure names a mutant that reproduces:
+// DECEL_FUZZ_MUTANTS and DECEL_FUZZ_SEED change them.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -250,13 +251,23 @@ std::optional<std::string> ReadDeckFile(const std::string& path, LoadContext& ct
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(from ? "cannot open" : "cannot open the deck file");
-  // At most one byte more than the size seen (a file that grows meanwhile is cut, and the
-  // YAML error or the size check below says so).
-  std::string text(static_cast<size_t>(size) + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  // Read to the end but never past the limit: a file may hold more than its size says (a
+  // /proc file says 0) or grow meanwhile.
+  const size_t room = kMaxDeckBytes - std::min(ctx.bytes, kMaxDeckBytes);
+  std::string text;
+  std::array<char, 65536> chunk;
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+    text.append(chunk.data(), static_cast<size_t>(in.gcount()));
+    if (text.size() > room) {
+      ExceedLimit(ctx, from ? *from : SourceMark{std::make_shared<const std::string>(path), 0, 0},
+                  from ? "include" : "",
+                  fmt::format("'{}' holds more than {} bytes: the deck and its includes may hold "
+                              "at most {} MiB",
+                              path, room, kMaxDeckBytes >> 20));
+      return std::nullopt;
+    }
+  }
   if (in.bad()) return fail("read error");
-  text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > size) return fail("the file changed while it was read");
   return text;
 }
 
