@@ -358,6 +358,15 @@ TEST(DeckErrors, IncludeOfADeviceFolderOrHugeFileIsRefused) {
       << e;
   std::filesystem::remove_all(dir);
 }
+TEST(DeckErrors, TableOfADeviceIsRefused) {
+  // It was read forever (a line without end).
+  const std::string e =
+      Errors(Replace(kGood, "atmosphere: {model: us1976}",
+                     "atmosphere: {model: table, file: /dev/zero, molar_mass: 0.0289644 kg/mol}"));
+  EXPECT_NE(e.find("/dev/zero: error: not a regular file (a table is a CSV text file)"),
+            std::string::npos)
+      << e;
+}
 
 }  // namespace
 }  // namespace decel

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "decel/io/csv.h"
+#include "decel/io/deck_node.h"
 
 namespace decel::io {
 namespace {
@@ -19,6 +22,20 @@ std::string Trim(const std::string& s) {
 CsvTable CsvTable::Read(const std::string& path, Diagnostics& diag) {
   CsvTable t;
   t.path_ = path;
+  // A device (/dev/zero), a folder or a FIFO would be read forever; an oversized file would
+  // not fit. Both are refused before reading (the deck's own limit, deck_node.h).
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    diag.Add(Diagnostic{path, 0, 0, "", "not a regular file (a table is a CSV text file)"});
+    return t;
+  }
+  if (!ec && std::filesystem::is_regular_file(st) &&
+      std::filesystem::file_size(path, ec) > kMaxDeckBytes) {
+    diag.Add(Diagnostic{path, 0, 0, "",
+                        fmt::format("the table file is larger than {} MiB", kMaxDeckBytes >> 20)});
+    return t;
+  }
   CsvReader in(path, {.skip_blank_and_comments = true, .quotes = false, .trim = true});
   if (!in.is_open()) {
     diag.Add(Diagnostic{path, 0, 0, "", "cannot open the table file"});
