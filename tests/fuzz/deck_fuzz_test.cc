@@ -199,8 +199,9 @@ std::string Mutate(std::string s, Rng& rng, bool csv) {
       if (!s.empty()) s[rng.Below(s.size())] ^= static_cast<char>(1 + rng.Below(255));
       break;
     case 1:  // insert a byte
+      static const std::string kSyntax = "{}[]:,&*!|>'\"#-\n\t\r\\%@`";
       s.insert(s.begin() + static_cast<std::ptrdiff_t>(rng.Below(s.size() + 1)),
-               "{}[]:,&*!|>'\"#-\n\t\r\\%@`"[rng.Below(25)]);
+               kSyntax[rng.Below(kSyntax.size())]);
       break;
     case 2:  // cut the file
       s.resize(rng.Below(s.size() + 1));
