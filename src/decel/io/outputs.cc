@@ -29,11 +29,10 @@ void RenameInto(const std::string& tmp, const std::string& path) {
 }  // namespace
 
 OutputFolderLock::OutputFolderLock(const std::string& dir) {
+  // Only another holder is an error: a folder that cannot be opened for reading, or a file
+  // system without flock (some network mounts), is written unlocked as before.
   fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd_ < 0) {
-    throw std::runtime_error(
-        fmt::format("cannot open output folder '{}': {}", dir, std::strerror(errno)));
-  }
+  if (fd_ < 0) return;
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     ::close(fd_);
@@ -42,8 +41,6 @@ OutputFolderLock::OutputFolderLock(const std::string& dir) {
       throw OutputFolderBusy(
           fmt::format("output folder '{}' is in use by another decel process", dir));
     }
-    throw std::runtime_error(
-        fmt::format("cannot lock output folder '{}': {}", dir, std::strerror(err)));
   }
 }
 

@@ -24,8 +24,8 @@ namespace decel::io {
 /// kernel releases it when the process ends, however it ends).
 class OutputFolderLock {
  public:
-  /// Locks `dir` (which must exist). Throws OutputFolderBusy if another process holds it,
-  /// std::runtime_error if the folder cannot be opened.
+  /// Locks `dir` (which must exist). Throws OutputFolderBusy if another process holds it; a
+  /// folder that cannot be opened for reading or a file system without flock goes unlocked.
   explicit OutputFolderLock(const std::string& dir);
   ~OutputFolderLock();
   OutputFolderLock(const OutputFolderLock&) = delete;
