@@ -188,7 +188,9 @@ TEST(GroundTaper, LinearToZeroAtTheGround) {
     EXPECT_NEAR(v.x(), f * north, 1e-14) << h;
     EXPECT_NEAR(v.y(), f * east, 1e-14) << h;
     EXPECT_EQ(v.z(), 0.0);
-    if (h >= 200.0) EXPECT_TRUE(SameBits(v, plain.wind->VelocityNed(h, 0.0)));
+    if (h >= 200.0) {
+      EXPECT_TRUE(SameBits(v, plain.wind->VelocityNed(h, 0.0)));
+    }
   }
   EXPECT_EQ(tapered.wind->name(), "linear_shear");
   const Parsed zero = ParseDeck("wind: {" + shear + ",\n       ground_taper: 0 m}\n");

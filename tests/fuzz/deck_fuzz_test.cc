@@ -347,6 +347,8 @@ TEST(DeckFuzz, MutantsAreRefusedOrCompiledNeverCrash) {
             << " included files: " << refused << " refused, " << compiled << " compiled, "
             << unlocated << " diagnostics without a line; " << wall << " s\n";
   EXPECT_EQ(refused + compiled, mutants);
+  // Every diagnostic is located (FILE:LINE:COL); DECEL_FUZZ_VERBOSE=1 lists any that is not.
+  EXPECT_EQ(unlocated, 0);
   EXPECT_GT(refused, mutants / 4) << "the mutations break most decks";
   fs::remove_all(c.root);
 }

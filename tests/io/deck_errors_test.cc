@@ -363,7 +363,10 @@ TEST(DeckErrors, TableOfADeviceIsRefused) {
   const std::string e =
       Errors(Replace(kGood, "atmosphere: {model: us1976}",
                      "atmosphere: {model: table, file: /dev/zero, molar_mass: 0.0289644 kg/mol}"));
-  EXPECT_NE(e.find("/dev/zero: error: not a regular file (a table is a CSV text file)"),
+  // Located at the deck key that names the file.
+  EXPECT_NE(e.find("test.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("error: atmosphere.file: table file '/dev/zero': not a regular file (a table "
+                   "is a CSV text file)"),
             std::string::npos)
       << e;
 }

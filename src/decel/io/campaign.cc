@@ -80,7 +80,8 @@ Campaign Finish(DeckNode tree, const std::string& deck_file, const std::string& 
   if (!diag.empty()) throw InputError(diag);
   c.model = CompileModel(tree, name, diag);
   if (section.kind == DeckNode::Kind::kNull) {
-    diag.Add(Diagnostic{deck_file, 0, 0, "monte_carlo", "the deck has no monte_carlo section"});
+    diag.Add(Diagnostic{deck_file, 1, 1, "monte_carlo",
+                        "the deck has no monte_carlo section (decel run runs a deck without one)"});
   }
   if (c.model && section.kind != DeckNode::Kind::kNull) {
     c.spec = ParseCampaign(section, tree, *c.model, diag);

@@ -19,26 +19,32 @@ std::string Trim(const std::string& s) {
 
 }  // namespace
 
-CsvTable CsvTable::Read(const std::string& path, Diagnostics& diag) {
+CsvTable CsvTable::Read(const std::string& path, Diagnostics& diag, const DeckNode* named_by) {
   CsvTable t;
   t.path_ = path;
+  auto file_error = [&](const std::string& message) {
+    if (named_by) {
+      AddError(diag, *named_by, fmt::format("table file '{}': {}", path, message));
+    } else {
+      diag.Add(Diagnostic{path, 0, 0, "", message});
+    }
+  };
   // A device (/dev/zero), a folder or a FIFO would be read forever; an oversized file would
   // not fit. Both are refused before reading (the deck's own limit, deck_node.h).
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
   if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    diag.Add(Diagnostic{path, 0, 0, "", "not a regular file (a table is a CSV text file)"});
+    file_error("not a regular file (a table is a CSV text file)");
     return t;
   }
   if (!ec && std::filesystem::is_regular_file(st) &&
       std::filesystem::file_size(path, ec) > kMaxDeckBytes) {
-    diag.Add(Diagnostic{path, 0, 0, "",
-                        fmt::format("the table file is larger than {} MiB", kMaxDeckBytes >> 20)});
+    file_error(fmt::format("the table file is larger than {} MiB", kMaxDeckBytes >> 20));
     return t;
   }
   CsvReader in(path, {.skip_blank_and_comments = true, .quotes = false, .trim = true});
   if (!in.is_open()) {
-    diag.Add(Diagnostic{path, 0, 0, "", "cannot open the table file"});
+    file_error("cannot open the table file");
     return t;
   }
   CsvRecord rec;

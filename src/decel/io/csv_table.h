@@ -14,6 +14,8 @@
 
 namespace decel::io {
 
+struct DeckNode;
+
 struct CsvColumn {
   std::string name;
   std::string unit;  ///< As written ("" if none).
@@ -26,8 +28,11 @@ struct CsvColumn {
 class CsvTable {
  public:
   /// Reads `path`. Problems (missing file, bad header unit, a cell that is not a number, a
-  /// ragged row) go to `diag` with the file, line and column.
-  static CsvTable Read(const std::string& path, Diagnostics& diag);
+  /// ragged row) go to `diag` with the file, line and column; problems with the file itself
+  /// (not a regular file, too large, unreadable) at `named_by`, the deck key that names it,
+  /// when given.
+  static CsvTable Read(const std::string& path, Diagnostics& diag,
+                       const DeckNode* named_by = nullptr);
 
   const std::string& path() const { return path_; }
   size_t rows() const { return rows_; }

@@ -205,7 +205,7 @@ Coefficient ParseCsv(const MapReader& m, const std::string& symbol, bool per_ang
   }
   if (!ok || !file_node) return Coefficient();
 
-  const CsvTable csv = CsvTable::Read(path, diag);
+  const CsvTable csv = CsvTable::Read(path, diag, file_node);
   std::vector<std::vector<double>> cols;
   for (FlowVariable v : vars) {
     auto c = csv.Column(std::string(aero::FlowVariableName(v)), AxisDimension(v), diag);

@@ -143,7 +143,7 @@ std::shared_ptr<const env::Atmosphere> ParseTable(const MapReader& s) {
   }
   if (diag.size() != errors_before || file.empty()) return nullptr;
 
-  const CsvTable t = CsvTable::Read(file, diag);
+  const CsvTable t = CsvTable::Read(file, diag, s.Get("file"));
   if (diag.size() != errors_before) return nullptr;
   auto altitude = t.Column(alt_name, dim::kLength, diag);
   for (auto& f : fields) {
@@ -274,7 +274,7 @@ std::shared_ptr<const env::Wind> ParseTableWind(const MapReader& s) {
     std::vector<std::string> names;
     for (const auto& k : keys) names.push_back(ColumnName(columns, k));
     if (diag.size() != errors_before || file.empty()) return nullptr;
-    const CsvTable t = CsvTable::Read(file, diag);
+    const CsvTable t = CsvTable::Read(file, diag, s.Get("file"));
     if (diag.size() != errors_before) return nullptr;
     auto alt = t.Column(alt_name, dim::kLength, diag);
     for (size_t i = 0; i < 3; ++i) {

@@ -51,7 +51,7 @@ std::optional<env::HarmonicCoefficients> ReadCoefficients(const MapReader& g,
                                                           std::optional<int> degree_in) {
   Diagnostics& diag = g.diag();
   const size_t before = diag.size();
-  CsvTable t = CsvTable::Read(path, diag);
+  CsvTable t = CsvTable::Read(path, diag, g.Get("file"));
   if (diag.size() != before) return std::nullopt;
   auto n = t.Column("n", dim::kNone, diag);
   auto m = t.Column("m", dim::kNone, diag);
