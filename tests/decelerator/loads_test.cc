@@ -25,11 +25,7 @@ using decel::test_support::Metric;
 
 Out RunText(const std::string& text) { return decel::test_support::RunDeckText(text); }
 
-std::string S(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+constexpr auto* S = &test_support::DeckNumber;
 
 // ---------------------------------------------------------------------------------------------
 // Snatch (derived; docs/decelerator.md): in vacuum without gravity, a pack ejected at speed u_e

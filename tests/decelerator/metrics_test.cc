@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "support/run_deck.h"
@@ -19,11 +18,7 @@ using test_support::RunDeckText;
 
 constexpr double kG0 = 9.80665;
 
-std::string S(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+constexpr auto* S = &test_support::DeckNumber;
 
 // A horizontal drag-only flight without gravity at constant density keeps its altitude, and
 // its speed obeys m·dV/dt = −½ρ·A(t)·V², so 1/V(t) = 1/V0 + (ρ/2m)·∫A dt exactly. A simple

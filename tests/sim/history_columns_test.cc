@@ -100,8 +100,7 @@ end_time: 1 s
 TEST(HistoryColumns, ParachuteForceInTheVehicleColumns) {
   const double m = 100.0, g = 9.80665, cds = 20.0, rho = 1.2;
   const double v = std::sqrt(2.0 * m * g / (rho * cds));
-  char speed[64];
-  std::snprintf(speed, sizeof speed, "%.17g", v);
+  const std::string speed = test_support::DeckNumber(v);
   const auto o = test_support::RunDeckText(std::string(R"yaml(
 planet: {shape: flat, gravity: {model: constant, g: 9.80665 m/s^2}}
 atmosphere: {model: exponential, surface_density: 1.2 kg/m^3, scale_height: 1e12 m}

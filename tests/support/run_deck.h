@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "decel/core/diagnostics.h"
@@ -18,6 +19,13 @@ struct DeckRun {
   sim::RunResult r;
   sim::MemoryHistory h;
 };
+
+/// A number for a deck written in a test: every digit of the double (%.17g reads back exact).
+inline std::string DeckNumber(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
 
 /// Compiles YAML text (diagnostics name `name`) and runs it into memory.
 inline DeckRun RunDeckText(const std::string& text, const std::string& name = "test.yaml") {

@@ -15,7 +15,6 @@ LoadPeakTracker::LoadPeakTracker(const ParachuteElement& chute) : chute_(chute) 
   opening_force.assign(n, kNaN);
   opening_time.assign(n, kNaN);
   opening_window_end.assign(n, kNaN);
-  stage_seen.assign(n, 0);
   snatch_settled = !chute.HasSnatch();
 }
 
@@ -48,7 +47,6 @@ void LoadPeakTracker::OnStep(const dynamics::System& sys, const dynamics::Discre
   f[4] = TensionAt(sys, d, step, 1.0);
   cache_time_ = t0 + h;
   cache_value_ = f[4];
-  const bool settled = snatch_settled;
   const size_t st_now = static_cast<size_t>(std::max(m.stage, 0));
   const bool in_window = phase == ParachutePhase::kInflating &&
                          st_now < opening_window_end.size() && !(t0 > opening_window_end[st_now]);
@@ -56,11 +54,10 @@ void LoadPeakTracker::OnStep(const dynamics::System& sys, const dynamics::Discre
   {
     // Far below every record after the snatch transient, the ends (well below: 80 %) or
     // the ends and the middle (90 %) are enough; otherwise five samples and refinement.
-    const double rec = record;
-    const bool far = settled && std::max(f[0], f[4]) < 0.8 * rec;
+    const bool far = snatch_settled && std::max(f[0], f[4]) < 0.8 * record;
     f[2] = far ? std::max(f[0], f[4]) : TensionAt(sys, d, step, 0.5);
     const double top = std::max({f[0], f[2], f[4]});
-    if (far || (settled && top < 0.9 * rec)) {
+    if (far || (snatch_settled && top < 0.9 * record)) {
       max_at_end_ = f[4] >= top;
       last_end_ = f[4];
       last_phase_ = phase;
@@ -75,7 +72,7 @@ void LoadPeakTracker::OnStep(const dynamics::System& sys, const dynamics::Discre
   // (new records every step, nothing to locate). p(θ) = f0 + b·θ + a·θ².
   const double pa = 2.0 * (f[0] - 2.0 * f[2] + f[4]);
   const double pb = 4.0 * f[2] - 3.0 * f[0] - f[4];
-  const bool end_max = settled && !(pa < 0.0 && pb > 0.0 && pb < -2.0 * pa);
+  const bool end_max = snatch_settled && !(pa < 0.0 && pb > 0.0 && pb < -2.0 * pa);
   if (end_max) {
     f[1] = f[0] + 0.25 * pb + 0.0625 * pa;
     f[3] = f[0] + 0.75 * pb + 0.5625 * pa;
@@ -147,13 +144,9 @@ void LoadPeakTracker::Assign(const dynamics::System& sys, const dynamics::Discre
   }
   if (!(fm <= stage_max[st])) stage_max[st] = fm;
   if (static_cast<int>(st) != stage_) {
+    // A new stage (its own window; the previous stage's is never read again).
     stage_ = static_cast<int>(st);
     full_open_ = kNaN;
-    stage_seen[st] = 1;
-    // The next stage's start closes the previous stage's window.
-    if (st > 0 && !(opening_window_end[st - 1] <= m.stage_start)) {
-      opening_window_end[st - 1] = m.stage_start;
-    }
   }
   // The opening window: from the stage's start to one inflation duration, and at least
   // kMinOpeningAfterFull, after it is fully open.
@@ -303,7 +296,7 @@ void ParachuteObserver::AppendMetrics(const dynamics::System&, const dynamics::D
   for (size_t k = 0; k < c.stages.size(); ++k) {
     double f = pk.opening_force[k], t = pk.opening_time[k];
     std::string why;
-    if (!pk.stage_seen[k]) {
+    if (!std::isfinite(pk.stage_max[k])) {  // no step of stage k
       why = deployed ? fmt::format("stage {} did not start before the run ended", k) : not_deployed;
     } else if (k == 0 && c.deployed_at_start &&
                c.stages[0].inflation.kind == InflationLaw::Kind::kInstant) {

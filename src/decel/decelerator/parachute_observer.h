@@ -39,10 +39,9 @@ class LoadPeakTracker {
   double snatch_force = kNaN, snatch_time = kNaN;  ///< peak of the line-stretch window
   bool snatch_found = false;      ///< a local maximum above the floor after line stretch
   bool snatch_settled = false;    ///< the force has passed its first minimum after it
-  std::vector<double> stage_max;  ///< largest tension in each stage [N]
+  std::vector<double> stage_max;  ///< largest tension in each stage [N] (NaN: never current)
   std::vector<double> opening_force, opening_time;  ///< each stage's opening-window peak
   std::vector<double> opening_window_end;           ///< each stage's window end [s]
-  std::vector<char> stage_seen;                     ///< a step of the stage was seen
   /// Stage 0 with a snatch: the largest force of its window outside the snatch window [N].
   double pending_force = kNaN, pending_time = kNaN;
 
