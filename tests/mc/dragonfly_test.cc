@@ -204,6 +204,7 @@ TEST(Dragonfly, FourDispersedCasesOfTheCampaign) {
     std::vector<std::string> v;
     std::stringstream ls(line);
     for (std::string s; std::getline(ls, s, ',');) v.push_back(s);
+    if (!line.empty() && line.back() == ',') v.emplace_back();  // an empty last cell
     ASSERT_EQ(v.size(), cols.size()) << line;
     EXPECT_EQ(v[2], "terminated") << line;
     const double alt = std::stod(v[ialt]);

@@ -158,5 +158,72 @@ TEST(EventMetrics, EventOnAWrittenRowUsesThatRow) {
   EXPECT_EQ(w[2], -2.0);
 }
 
+// A quantity at a time (kAtTime): rows of x = 3t + 1 every 1 s. At an output time the row's
+// value; between rows the linear interpolation, exact for a linear x; after an event the delay
+// counts from the event's time; an instant after the last row is undefined; a longitude is
+// interpolated the short way across ±180°; a checkpoint's state restores the pending value.
+TEST(EventMetrics, AtTimeInterpolatesBetweenRows) {
+  auto at = [](const char* name, const char* q, double time, const char* after = "") {
+    mc::MetricDef d;
+    d.name = name;
+    d.kind = mc::MetricKind::kAtTime;
+    d.quantity = q;
+    d.time = time;
+    d.event = after;
+    return d;
+  };
+  const std::vector<mc::MetricDef> defs = {at("x_2", "x", 2.0),
+                                           at("x_2p5", "x", 2.5),
+                                           at("x_e", "x", 0.7, "e"),
+                                           at("x_late", "x", 7.5),
+                                           at("lon_a", "v.longitude_deg", 0.25),
+                                           at("lon_b", "v.longitude_deg", 0.75),
+                                           at("x_e0", "x", 0.0, "e")};
+  mc::MetricSink s(defs);
+  s.Reset();
+  s.Begin({"time_s", "x", "v.longitude_deg"});
+  auto row = [&](double t, double lon) {
+    const double r[] = {t, 3.0 * t + 1.0, lon};
+    s.Row(r, 3);
+  };
+  row(0.0, 179.5);
+  row(1.0, -179.5);
+  s.Event("e", 1.3);  // off the rows: the delay counts from 1.3 s
+  row(1.3, -179.2);
+  row(2.0, -179.0);
+  row(3.0, -178.0);
+  const auto v = s.Values(sim::RunResult{});
+  EXPECT_EQ(v[0], 7.0);                     // the row at 2 s
+  EXPECT_DOUBLE_EQ(v[1], 8.5);              // 3·2.5 + 1 between the rows at 2 and 3 s
+  EXPECT_DOUBLE_EQ(v[2], 3.0 * 2.0 + 1.0);  // 1.3 + 0.7 = 2 s
+  EXPECT_TRUE(std::isnan(v[3]));            // after the last row
+  EXPECT_DOUBLE_EQ(v[4], 179.75);           // a quarter of the 1° step across ±180°
+  EXPECT_DOUBLE_EQ(v[5], -179.75);
+  EXPECT_DOUBLE_EQ(v[6], 3.0 * 1.3 + 1.0);  // zero delay: the event's row
+
+  // Checkpoint in the middle (after the row at 2 s): the restored sink finishes the same.
+  s.Reset();
+  s.Begin({"time_s", "x", "v.longitude_deg"});
+  row(0.0, 0.0);
+  row(1.0, 0.0);
+  s.Event("e", 1.3);
+  row(1.3, 0.0);
+  row(2.0, 0.0);
+  std::vector<std::vector<double>> saved;
+  for (size_t i = 0; i < defs.size(); ++i) saved.push_back(s.SaveState(i));
+  mc::MetricSink r(defs);
+  r.Reset();
+  r.Begin({"time_s", "x", "v.longitude_deg"});
+  for (size_t i = 0; i < defs.size(); ++i) r.RestoreState(i, saved[i]);
+  r.SkipNextRow();
+  const double again[] = {2.0, 7.0, 0.0}, next[] = {3.0, 10.0, 0.0};
+  r.Row(again, 3);
+  r.Row(next, 3);
+  const auto w = r.Values(sim::RunResult{});
+  EXPECT_EQ(w[0], 7.0);
+  EXPECT_DOUBLE_EQ(w[1], 8.5);
+  EXPECT_DOUBLE_EQ(w[2], 7.0);
+}
+
 }  // namespace
 }  // namespace decel::io

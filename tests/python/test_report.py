@@ -66,7 +66,12 @@ def _campaign_folder(path):
         "regression_sensitivity": {"peak_qbar": {"ok": True, "r_squared": 0.9, "group_share":
                                                  {"mass_properties": 0.7, "atmosphere": 0.2}}},
         "first_order_sensitivity": {"peak_qbar": {"group_share":
-                                                  {"mass_properties": 0.65, "atmosphere": None}}}}))
+                                                  {"mass_properties": 0.65, "atmosphere": None}}},
+        "footprint_through_time": {"after": None, "probability": 0.95, "rows": [
+            {"time_s": 0, "points": 60, "semi_major_m": 0.0, "semi_minor_m": 0.0,
+             "first_order_major": {"atmosphere": None}, "first_order_minor": {"atmosphere": None}},
+            {"time_s": 100, "points": 59, "semi_major_m": 7000.0, "semi_minor_m": 2500.0,
+             "first_order_major": {"atmosphere": 0.9}, "first_order_minor": {"atmosphere": 0.1}}]}}))
     (path / "manifest.json").write_text(json.dumps({
         "name": "toy_campaign", "deck_file": "/x/examples/monte_carlo/toy.yaml", "seed": 42,
         "decel_version": "0.1.0", "sampling": "monte_carlo",
@@ -401,7 +406,8 @@ def test_campaign_report(tmp_path):
     assert "below: 3200 Pa" in text and "above: 300 s" in text
     assert "requirements not met" in text  # impact_time and the footprint fail
     assert "First-order sensitivity" in text  # a null share is left out, not drawn as 0
-    assert len(re.findall(r"<img ", text)) >= 2 * 4 + 3  # violin + convergence per metric, ...
+    assert "Footprint through time (Dragonfly Figs. 19-20)" in text
+    assert len(re.findall(r"<img ", text)) >= 2 * 4 + 4  # violin + convergence per metric, ...
     if os.path.exists(CHROMIUM):
         _render(tmp_path / "camp" / "report" / "index.html", tmp_path)
 

@@ -509,6 +509,44 @@ def sensitivity(groups: Mapping, label: str, unit: str = "", source: Optional[st
     return _finish(fig, source, path, title or f"Sensitivity of {label} by dispersion group")
 
 
+def footprint_through_time(rows: Sequence[Mapping], source: Optional[str] = None,
+                           path: Optional[str] = None, title: Optional[str] = None) -> Figure:
+    """The footprint through time (Dragonfly Figs. 19-20): the 95 % ellipse's semi-axes, and
+    the first-order share of the variance along its major and minor axes by dispersion group,
+    against time. ``rows`` is summary.json's ``footprint_through_time.rows`` (null → gap)."""
+    def series(key, sub=None):
+        out = []
+        for r in rows:
+            v = r.get(key)
+            if sub is not None:
+                v = (v or {}).get(sub)
+            out.append(float("nan") if v is None else float(v))
+        return np.asarray(out)
+
+    t = series("time_s")
+    groups: List[str] = []
+    for r in rows:
+        for g in (r.get("first_order_major") or {}):
+            if g not in groups:
+                groups.append(g)
+    fig, axes = plt.subplots(3, 1, figsize=(7.0, 8.2), sharex=True)
+    axes[0].plot(t, series("semi_major_m") / 1000.0, "-o", ms=3, label="semi-major")
+    axes[0].plot(t, series("semi_minor_m") / 1000.0, "-o", ms=3, label="semi-minor")
+    axes[0].set_ylabel("95 % ellipse [km]")
+    axes[0].legend(fontsize=8)
+    for ax, key, name in ((axes[1], "first_order_major", "major"),
+                          (axes[2], "first_order_minor", "minor")):
+        for i, g in enumerate(groups):
+            ax.plot(t, series(key, g), "-o", ms=3, color=f"C{i % 10}", label=g)
+        ax.set_ylabel(f"{name}-axis share (Σ ε²) [-]")
+        ax.set_ylim(-0.02, 1.05)
+    axes[1].legend(fontsize=7, ncol=2)
+    axes[2].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    return _finish(fig, source, path, title or "Footprint through time")
+
+
 # ------------------------------------------------------------------- design-review run figures
 # Used by decel.report for a run folder: events drawn once per axes (nearby events merged into
 # one label), one figure per body, one per deployment window, one per reference data set.

@@ -1242,6 +1242,14 @@ def campaign_report(folder: str) -> str:
                                            source=src),
                             "Landing points (DCLDYN meat-ball plot) about the footprint origin "
                             "with the 50 % and 95 % radii."))
+    ftt = s.get("footprint_through_time")
+    if isinstance(ftt, dict) and len(ftt.get("rows") or []) >= 2:
+        after = ftt.get("after")
+        figs.append(_figure(plots.footprint_through_time(ftt["rows"], source=src),
+                            "Footprint through time (Dragonfly Figs. 19-20): the 95 % ellipse of "
+                            "the cases' positions at each time after "
+                            f"{_esc(after) if after else 'the start'}, and the first-order share "
+                            "of the variance along its major and minor axes by dispersion group."))
     sens = s.get("regression_sensitivity")
     if isinstance(sens, dict) and sens:
         shares = {m: {g: (x if x is not None else float("nan"))

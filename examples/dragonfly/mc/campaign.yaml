@@ -89,6 +89,9 @@ monte_carlo:
     - {metric: descent_time, below: 150 min, percentile: 99}
   # The lander-release footprint (paper Fig. 18): the 95 % ellipse of the release points about
   # their mean. The paper's release box is not public, so no box or percent inside is given.
+  # Through time (paper Figs. 19-20): the vehicle's position every 500 s after the interface,
+  # its ellipse and each group's share of the major and minor axes.
   footprint:
     latitude: release_lat
     longitude: release_lon
+    through_time: {from: 0 s, to: 8500 s, step: 500 s}

@@ -1,6 +1,7 @@
 // Campaign reports from cases.csv alone (so a merged or resumed campaign reports the same
 // bytes as one run): metric statistics, requirements in the form of the Dragonfly POST2
-// paper's Table 2, the footprint ellipse, regression sensitivity and the convergence of means.
+// paper's Table 2, the footprint ellipse (and through time: footprint_time_report.h),
+// regression and first-order sensitivity and the convergence of means.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 
 #include "decel/io/campaign.h"
 #include "decel/io/csv.h"
+#include "decel/io/footprint_time_report.h"
 #include "decel/io/outputs.h"
 #include "decel/mc/first_order.h"
 #include "decel/mc/footprint.h"
@@ -77,7 +79,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
   // (cases.csv keeps the values in (−180°, 180°]); every other cell as written.
   std::vector<double> unwrap_ref(nm, std::nan(""));
   for (size_t i = 0; i < nm; ++i) {
-    if (!s.metrics[i].quantity.ends_with("longitude_deg")) continue;
+    if (!s.metrics[i].listed || !s.metrics[i].quantity.ends_with("longitude_deg")) continue;
     ForEachRecord(cases, nf, [&](const std::vector<std::string>& f) {
       const double v = Cell(f[4 + nd + i]);
       if (std::isnan(unwrap_ref[i]) && std::isfinite(v)) unwrap_ref[i] = v;
@@ -131,6 +133,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
   std::vector<std::string> req_md(s.requirements.size());
   for (size_t i = 0; i < nm; ++i) {
     const auto& m = s.metrics[i];
+    if (!m.listed) continue;  // generated for the footprint through time
     const std::vector<double> x = column(4 + nd + i);
     stats[i] =
         mc::Describe(x, s.bootstrap, mc::StreamKey(s.seed, 0, mc::Fnv1a64("bootstrap:" + m.name)));
@@ -321,6 +324,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
       md += ".\n";
     }
     sum["footprint"] = f;
+    WriteFootprintThroughTime(c, dir, &sum, &md);
   }
 
   // Regression sensitivity: SRC of each metric on the (numeric) dispersed inputs; a group's
@@ -348,6 +352,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
     std::vector<size_t> cnt(nm, 0);
     std::vector<double> mean(nm * q, 0.0), com(nm * q * q, 0.0), v(q);
     auto complete = [&](const std::vector<std::string>& f, size_t m) {
+      if (!s.metrics[m].listed) return false;
       for (size_t k = 0; k < p; ++k) v[k] = Cell(f[4 + reg_inputs[k]]);
       v[p] = metric_cell(m, f[4 + nd + m]);
       for (double e : v) {
@@ -377,6 +382,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
       }
     });
     for (size_t m = 0; m < nm; ++m) {
+      if (!s.metrics[m].listed) continue;
       const std::vector<double> cm(com.begin() + static_cast<long>(m * q * q),
                                    com.begin() + static_cast<long>((m + 1) * q * q));
       const auto rr = mc::StandardisedRegressionFromMoments(cm, p, cnt[m]);
@@ -422,6 +428,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
         "interactions are not counted.\n\n" +
         TableHeader({"metric"}, groups);
     for (size_t m = 0; m < nm; ++m) {
+      if (!s.metrics[m].listed) continue;
       const std::vector<double> y = column(4 + nd + m);
       ojson o, idx = ojson::object(), share = ojson::object();
       std::vector<double> gs(groups.size(), 0.0);
@@ -463,6 +470,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
     if (!fs::exists(gc)) continue;
     any_oat = true;
     for (size_t m = 0; m < nm; ++m) {
+      if (!s.metrics[m].listed) continue;
       std::vector<double> x;
       ForEachRecord(gc, nf, [&](const std::vector<std::string>& f) {
         x.push_back(metric_cell(m, f[4 + nd + m]));
@@ -489,6 +497,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
         "non-linearity.\n\n"
         "| metric | group | one at a time | regression |\n|---|---|---|---|\n";
     for (size_t m = 0; m < nm; ++m) {
+      if (!s.metrics[m].listed) continue;
       ojson o = ojson::object();
       for (size_t g = 0; g < groups.size(); ++g) {
         o[groups[g]] = {{"one_at_a_time", J(oat[m][g])}, {"regression", J(reg_share[m][g])}};

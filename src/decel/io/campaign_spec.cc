@@ -284,9 +284,22 @@ mc::MetricDef ParseMetric(const MapReader& r, const sim::Model& model,
     check_column(a, "quantity", m.quantity);
     m.unit = mc::ColumnUnit(m.quantity);
   }
+  if (r.Has("at_time")) {
+    ++found;
+    m.kind = mc::MetricKind::kAtTime;
+    MapReader a = r.Map("at_time", true);
+    m.quantity = a.String("quantity");
+    check_column(a, "quantity", m.quantity);
+    m.time = a.Quantity("time", dim::kTime, std::nullopt, MapReader::NonNegative());
+    if (a.Has("after")) {
+      m.event = a.String("after");
+      check_event(a, "after", m.event);
+    }
+    m.unit = mc::ColumnUnit(m.quantity);
+  }
   if (found != 1) {
     r.Error("name", fmt::format("metric '{}': expected exactly one of event_time, time_between, "
-                                "peak, minimum, at_event, final, run_metric; found {}",
+                                "peak, minimum, at_event, at_time, final, run_metric; found {}",
                                 m.name, found));
   }
   (void)diag;
@@ -403,6 +416,72 @@ DeckNode ExtractMonteCarlo(DeckNode& root) {
   }
   return out;
 }
+
+namespace {
+// The footprint through time (Dragonfly POST2 paper, Figs. 19-20): for each instant of
+// `through_time`, two generated at_time metrics of the latitude and longitude quantities of the
+// footprint's metrics, kept out of the metric tables (docs/monte_carlo.md).
+void ParseThroughTime(const MapReader& t, const sim::Model& model, CampaignSpec* s, Footprint* fp) {
+  constexpr size_t kMaxTimes = 200;
+  const double from = t.Quantity("from", dim::kTime, std::nullopt, MapReader::NonNegative());
+  const double to = t.Quantity("to", dim::kTime, std::nullopt, MapReader::NonNegative());
+  const double step = t.Quantity("step", dim::kTime, std::nullopt, MapReader::Positive());
+  if (t.Has("after")) {
+    fp->times_after = t.String("after");
+    bool known = false;
+    std::string names;
+    for (const auto& e : model.events) {
+      known = known || e.name == fp->times_after;
+      names += (names.empty() ? "" : ", ") + e.name;
+    }
+    if (!known)
+      t.Error("after", fmt::format("no event named '{}' (events: {})", fp->times_after,
+                                   names.empty() ? "none" : names));
+  }
+  if (!(step > 0.0) || !(to >= from)) {
+    if (to < from) t.Error("to", "expected `to` at or after `from`");
+    return;
+  }
+  const double count = std::floor((to - from) / step * (1.0 + 1e-12)) + 1.0;
+  if (count > static_cast<double>(kMaxTimes)) {
+    t.Error("step", fmt::format("{} instants from `from` to `to`: at most {} (a larger step)",
+                                count, kMaxTimes));
+    return;
+  }
+  const mc::MetricDef* q[2] = {nullptr, nullptr};
+  for (const auto& m : s->metrics) {
+    if (m.name == fp->latitude) q[0] = &m;
+    if (m.name == fp->longitude) q[1] = &m;
+  }
+  for (int k = 0; k < 2; ++k) {
+    const bool has_quantity =
+        q[k] && !q[k]->quantity.empty() && q[k]->kind != mc::MetricKind::kRunMetric;
+    if (!has_quantity) {
+      t.Error("from", fmt::format("the footprint's {} metric has no history quantity to follow "
+                                  "through time",
+                                  k == 0 ? "latitude" : "longitude"));
+      return;
+    }
+  }
+  const std::string lat_q = q[0]->quantity, lon_q = q[1]->quantity;
+  for (size_t i = 0; i < static_cast<size_t>(count); ++i) {
+    const double time = from + static_cast<double>(i) * step;
+    fp->times.push_back(time);
+    for (int k = 0; k < 2; ++k) {
+      mc::MetricDef m;
+      m.name = fmt::format("footprint_t{}s.{}", time, k == 0 ? "latitude" : "longitude");
+      m.kind = mc::MetricKind::kAtTime;
+      m.quantity = k == 0 ? lat_q : lon_q;
+      m.event = fp->times_after;
+      m.time = time;
+      m.unit = "deg";
+      m.listed = false;
+      (k == 0 ? fp->time_latitude : fp->time_longitude).push_back(s->metrics.size());
+      s->metrics.push_back(std::move(m));
+    }
+  }
+}
+}  // namespace
 
 CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const sim::Model& model,
                            Diagnostics& diag) {
@@ -667,6 +746,7 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
       }
     }
     fp.required_percent = f.Number("within_percent", 0.0, {0.0, 100.0});
+    if (f.Has("through_time")) ParseThroughTime(f.Map("through_time", true), model, &s, &fp);
     s.footprint = fp;
   }
   ReportUnknownKeys(section, diag);

@@ -52,6 +52,11 @@ struct Footprint {
   std::optional<std::pair<double, double>> origin;  ///< lat, lon [deg]; default: the mean
   std::vector<std::pair<double, double>> polygon;   ///< target region, east/north [m]
   double required_percent = 0.0;                    ///< 0: no requirement
+  /// `through_time`: the instants [s] after the start (or after `times_after`), and for each
+  /// the indices in CampaignSpec::metrics of its generated latitude and longitude metrics.
+  std::vector<double> times;
+  std::string times_after;
+  std::vector<size_t> time_latitude, time_longitude;
 };
 
 struct CampaignSpec {

@@ -10,6 +10,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 bool Extremum(const MetricDef& d) {
   return d.kind == MetricKind::kPeak || d.kind == MetricKind::kMinimum;
 }
+bool IsLongitude(const std::string& q) { return q.ends_with("longitude_deg"); }
 }  // namespace
 
 std::string ColumnUnit(const std::string& column) {
@@ -36,6 +37,9 @@ void MetricSink::Reset() {
   seen_.assign(n, 0);
   for (size_t i = 0; i < n; ++i) {
     if (Extremum(defs_[i]) && !defs_[i].from.empty()) window_[i] = Window::kBefore;
+    // At a time after the start: the instant is known now (after an event: when it fires).
+    if (defs_[i].kind == MetricKind::kAtTime && defs_[i].event.empty())
+      close_at_[i] = defs_[i].time;
   }
   have_last_ = false;
   skip_next_ = false;
@@ -78,6 +82,33 @@ void MetricSink::Take(size_t i, const double* v) {
   }
 }
 
+// Metric i (kAtTime, instant close_at_[i]) from the row v at or after that instant and the
+// last row before it.
+void MetricSink::TakeAtTime(size_t i, const double* v) {
+  seen_[i] = 1;
+  if (col_[i] < 0) return;
+  const double target = close_at_[i], t = v[0];
+  const long c = col_[i];
+  if (t == target) {
+    acc_[i] = v[c];
+  } else if (have_last_ && last_[0] < target) {
+    const double x0 = last_[static_cast<size_t>(c)];
+    double x1 = v[c];
+    if (IsLongitude(defs_[i].quantity)) {  // the short way across ±180°
+      if (x1 - x0 > 180.0) x1 -= 360.0;
+      if (x1 - x0 < -180.0) x1 += 360.0;
+    }
+    const double s = (target - last_[0]) / (t - last_[0]);
+    double x = x0 + s * (x1 - x0);
+    if (IsLongitude(defs_[i].quantity)) {
+      if (x > 180.0) x -= 360.0;
+      if (x <= -180.0) x += 360.0;
+    }
+    acc_[i] = x;
+  }
+  // else the instant lies before the first row: undefined (NaN).
+}
+
 void MetricSink::Row(const double* v, size_t n) {
   const double t = v[0];
   if (skip_next_) {
@@ -96,6 +127,8 @@ void MetricSink::Row(const double* v, size_t n) {
     } else if (d.kind == MetricKind::kAtEvent && pending_[i]) {
       Take(i, v);
       pending_[i] = 0;
+    } else if (d.kind == MetricKind::kAtTime && !seen_[i] && t >= close_at_[i]) {
+      TakeAtTime(i, v);
     }
   }
   std::copy(v, v + std::min(n, last_.size()), last_.begin());
@@ -121,6 +154,12 @@ void MetricSink::Event(const std::string& name, double t) {
   const bool on_last = have_last_ && last_[0] == t;
   for (size_t i = 0; i < defs_.size(); ++i) {
     const MetricDef& d = defs_[i];
+    if (d.kind == MetricKind::kAtTime && d.event == name && std::isnan(close_at_[i])) {
+      close_at_[i] = t + d.time;
+      // A zero delay on a row already written at t: that row (before the event's actions).
+      if (on_last && d.time == 0.0) TakeAtTime(i, last_.data());
+      continue;
+    }
     if (d.kind == MetricKind::kAtEvent && d.event == name && !seen_[i]) {
       seen_[i] = 1;
       if (on_last)

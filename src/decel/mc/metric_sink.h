@@ -1,7 +1,7 @@
 // Per-case scalar metrics computed while the run streams its history, in one pass (no history
 // is kept, so memory does not grow with run length): peaks and minima of a quantity over the
-// whole run or between two events, a quantity at an event, the final value, event times and
-// the time between two events.
+// whole run or between two events, a quantity at an event or at a time, the final value, event
+// times and the time between two events.
 //
 // The run calls HistorySink::Event(name, t) for each firing event just before the event's row
 // (sim/run.cc, Runner::Fire). A quantity at an event is the history row at the event time,
@@ -9,6 +9,12 @@
 // already written (an event on an output time, or a second event at the same instant) and the
 // run writes no second one — the last row. A window between events includes the rows at both
 // event times.
+//
+// A quantity at a time (kAtTime) is its value at `time` after the run's start, or after the
+// first firing of `event`, linearly interpolated between the two history rows that bracket
+// that instant (exact when a row falls on it, as when the time is a multiple of the output
+// interval); a longitude is interpolated along the short way across ±180°. It is undefined
+// (NaN) when the run ends, or the event never fires, before that instant.
 #pragma once
 
 #include <string>
@@ -28,6 +34,7 @@ enum class MetricKind {
   kAtEvent,
   kFinal,
   kRunMetric,  ///< a metric of the run's summary (e.g. "main.steady_descent_rate_m_s")
+  kAtTime,     ///< a quantity at a time after the start or an event (interpolated)
 };
 
 struct MetricDef {
@@ -35,10 +42,14 @@ struct MetricDef {
   MetricKind kind = MetricKind::kFinal;
   std::string quantity;  ///< history column, e.g. "probe.qbar_Pa" (not for event times);
                          ///< kRunMetric: the run metric's name
-  std::string event;     ///< kEventTime, kAtEvent: the event; kTimeBetween: the first
+  std::string event;     ///< kEventTime, kAtEvent: the event; kTimeBetween: the first;
+                         ///< kAtTime: the event the time counts from ("" = the run's start)
   std::string event_to;  ///< kTimeBetween: the second event
   std::string from, to;  ///< kPeak/kMinimum window events ("" = start / end of the run)
   std::string unit;      ///< unit suffix of the value ("s", "Pa", "deg", "" …)
+  double time = 0.0;     ///< kAtTime: seconds after the start or `event`
+  bool listed = true;    ///< false: generated for a report section (the footprint through
+                         ///< time), kept out of the metric tables
 };
 
 /// The unit suffix of a history column name ("probe.qbar_Pa" → "Pa", "probe.mach" → "").
@@ -74,6 +85,7 @@ class MetricSink final : public sim::HistorySink {
  private:
   enum class Window { kBefore, kOpen, kClosing, kClosed };
   void Take(size_t i, const double* v);
+  void TakeAtTime(size_t i, const double* v);
 
   const std::vector<MetricDef>& defs_;
   std::vector<long> col_;         ///< per def: column index or -1
