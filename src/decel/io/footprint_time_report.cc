@@ -12,6 +12,7 @@
 #include "decel/io/outputs.h"
 #include "decel/mc/first_order.h"
 #include "decel/mc/footprint.h"
+#include "decel/mc/statistics.h"
 
 namespace decel::io {
 namespace fs = std::filesystem;
@@ -97,16 +98,8 @@ std::pair<double, double> MeanPoint(const std::vector<double>& lat, const std::v
 
 // Sample variance (n − 1) of the finite values; NaN with fewer than 2.
 double Variance(const std::vector<double>& v) {
-  double m = 0.0, s = 0.0;
-  size_t k = 0;
-  for (double x : v) {
-    if (!std::isfinite(x)) continue;
-    ++k;
-    const double d = x - m;
-    m += d / static_cast<double>(k);
-    s += d * (x - m);
-  }
-  return k > 1 ? s / static_cast<double>(k - 1) : kNaN;
+  const mc::MetricStatistics st = mc::Describe(v, 0, 0);
+  return st.n > 1 ? st.std_dev * st.std_dev : kNaN;
 }
 
 // The projections of a campaign's positions at instant k on the axes (unit vectors in
