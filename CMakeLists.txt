@@ -64,12 +64,6 @@ if(SUNDIALS_FOUND AND TARGET SUNDIALS::cvode)
   target_compile_definitions(decel_sim PRIVATE DECEL_HAVE_SUNDIALS=1)
   message(STATUS "decel: SUNDIALS CVODE found: integrator method bdf available")
 endif()
-# ARKODE's ARKStep (the same SUNDIALS package): integrator method ark_imex (docs/integrators.md).
-if(SUNDIALS_FOUND AND TARGET SUNDIALS::arkode AND TARGET SUNDIALS::cvode)
-  target_link_libraries(decel_sim PUBLIC SUNDIALS::arkode)
-  target_compile_definitions(decel_sim PRIVATE DECEL_HAVE_ARKODE=1)
-  message(STATUS "decel: SUNDIALS ARKODE found: integrator method ark_imex available")
-endif()
 decel_layer(mc DEPS decel_sim)
 # The design-study optimiser (mc/optimizer.cc, docs/studies.md): NLopt (libnlopt-cxx-dev).
 find_package(NLopt REQUIRED CONFIG)
@@ -144,10 +138,6 @@ include(CMakePackageConfigHelpers)
 set(DECEL_WITH_SUNDIALS OFF)
 if(TARGET SUNDIALS::cvode)
   set(DECEL_WITH_SUNDIALS ON)
-endif()
-set(DECEL_WITH_ARKODE OFF)
-if(TARGET SUNDIALS::arkode AND TARGET SUNDIALS::cvode)
-  set(DECEL_WITH_ARKODE ON)
 endif()
 configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/decelConfig.cmake.in
   ${CMAKE_BINARY_DIR}/cmake/decelConfig.cmake INSTALL_DESTINATION ${DECEL_CMAKE_DIR}

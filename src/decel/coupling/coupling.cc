@@ -173,12 +173,10 @@ std::unique_ptr<Coupling> Coupling::FromTree(io::DeckNode tree, const std::strin
     if (model->system.planar().enabled) {
       io::AddError(diag, section, "a coupling has no planar mode: the host owns the motion");
     }
-    if (model->integrator.method == sim::Method::kBdf ||
-        model->integrator.method == sim::Method::kArkImex) {
+    if (model->integrator.method == sim::Method::kBdf) {
       const io::DeckNode* integ = tree.Find("integrator");
       io::AddError(diag, integ ? *integ : section,
-                   "a coupling integrates with rk4 or dopri5 (methods bdf and ark_imex are not "
-                   "available)");
+                   "a coupling integrates with rk4 or dopri5 (method: bdf is not available)");
     }
   }
   if (!diag.empty() || !model) throw InputError(diag);

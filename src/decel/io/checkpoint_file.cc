@@ -55,8 +55,6 @@ const char* MethodName(sim::Method m) {
       return "dopri5";
     case sim::Method::kBdf:
       return "bdf";
-    case sim::Method::kArkImex:
-      return "ark_imex";
   }
   return "?";
 }
@@ -434,8 +432,6 @@ sim::RunState CheckpointFromJson(const json& j, const std::string& where,
     st.method = sim::Method::kDopri5;
   } else if (method == "bdf") {
     st.method = sim::Method::kBdf;
-  } else if (method == "ark_imex") {
-    st.method = sim::Method::kArkImex;
   } else {
     r.Fail("integrator.method", "unknown method " + method);
   }

@@ -197,16 +197,15 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
         "models were evaluated outside their tables or validity ranges "
         "(values clamped to the edge); see out_of_range"};
   }
-  const char* method = m.integrator.method == sim::Method::kRk4       ? "rk4"
-                       : m.integrator.method == sim::Method::kBdf     ? "bdf"
-                       : m.integrator.method == sim::Method::kArkImex ? "ark_imex"
-                                                                      : "dopri5";
+  const char* method = m.integrator.method == sim::Method::kRk4   ? "rk4"
+                       : m.integrator.method == sim::Method::kBdf ? "bdf"
+                                                                  : "dopri5";
   j["integrator"] = {{"method", method},
                      {"steps", r.steps},
                      {"rejected_steps", r.rejected},
                      {"derivative_evaluations", r.evaluations},
                      {"history_rows", r.rows}};
-  if (m.integrator.method == sim::Method::kBdf || m.integrator.method == sim::Method::kArkImex) {
+  if (m.integrator.method == sim::Method::kBdf) {
     j["integrator"]["newton_iterations"] = r.solver.newton_iterations;
     j["integrator"]["newton_convergence_failures"] = r.solver.newton_failures;
     j["integrator"]["error_test_failures"] = r.solver.error_test_failures;
@@ -232,7 +231,6 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
     integ["max_step_s"] = m.integrator.max_step;
     integ["initial_step_s"] = m.integrator.initial_step;
     integ["max_steps"] = m.integrator.max_steps;
-    if (m.integrator.method == sim::Method::kArkImex) integ["order"] = m.integrator.ark_order;
   }
   j["resolved_inputs"] = {
       {"deck", DeckToJson(deck.tree)},

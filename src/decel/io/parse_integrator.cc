@@ -6,7 +6,6 @@
 #include <limits>
 #include <string>
 
-#include "decel/sim/arkode_integrator.h"
 #include "decel/sim/cvode_integrator.h"
 
 namespace decel::io {
@@ -20,22 +19,15 @@ void ParseIntegrator(const MapReader& top, sim::Model* model) {
   MapReader ir = top.Map("integrator");
   sim::IntegratorSettings& is = model->integrator;
   if (ir.valid()) {
-    const std::string method = ir.Choice("method", {"dopri5", "rk4", "bdf", "ark_imex"}, "dopri5");
-    is.method = method == "rk4"        ? sim::Method::kRk4
-                : method == "bdf"      ? sim::Method::kBdf
-                : method == "ark_imex" ? sim::Method::kArkImex
-                                       : sim::Method::kDopri5;
+    const std::string method = ir.Choice("method", {"dopri5", "rk4", "bdf"}, "dopri5");
+    is.method = method == "rk4"   ? sim::Method::kRk4
+                : method == "bdf" ? sim::Method::kBdf
+                                  : sim::Method::kDopri5;
     if (is.method == sim::Method::kBdf && !sim::HaveCvode()) {
       ir.Error("method",
                "this build of Decel has no SUNDIALS CVODE: bdf is not available "
                "(install libsundials-dev and rebuild)");
     }
-    if (is.method == sim::Method::kArkImex && !sim::HaveArkode()) {
-      ir.Error("method",
-               "this build of Decel has no SUNDIALS ARKODE: ark_imex is not available "
-               "(install libsundials-dev and rebuild)");
-    }
-    is.ark_order = static_cast<int>(ir.Integer("order", is.ark_order, 3, 5));
     // Keys of the other method are accepted (a deck may include another and switch method)
     // and ignored; summary.json lists the settings the run used.
     is.step = ir.Quantity("step", dim::kTime, is.step, MapReader::Positive());

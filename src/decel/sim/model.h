@@ -16,7 +16,7 @@
 
 namespace decel::sim {
 
-enum class Method { kRk4, kDopri5, kBdf, kArkImex };
+enum class Method { kRk4, kDopri5, kBdf };
 
 struct IntegratorSettings {
   Method method = Method::kDopri5;
@@ -35,7 +35,6 @@ struct IntegratorSettings {
   double min_step = 1e-12;    ///< a smaller DOPRI5 step is a failure ("step size collapsed")
   long max_steps = 50'000'000;
   double event_tolerance = 1e-9;  ///< event location tolerance [s]
-  int ark_order = 4;  ///< order of the ark_imex pair (3, 4 or 5; sim/arkode_integrator.h)
 };
 
 struct OutputSettings {

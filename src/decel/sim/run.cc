@@ -14,7 +14,6 @@
 
 #include "decel/decelerator/parachute_element.h"
 #include "decel/dynamics/observer.h"
-#include "decel/sim/arkode_integrator.h"
 #include "decel/sim/checkpoint.h"
 #include "decel/sim/cvode_integrator.h"
 #include "decel/sim/event_locator.h"
@@ -145,11 +144,6 @@ class Runner {
     } else if (s.method == Method::kBdf) {
       integ_ = MakeCvode(n_, CvodeSettings{s.rtol, s.atol, AtolByState(m), 1000000, 5});
       if (!integ_) throw std::runtime_error("this build of Decel has no SUNDIALS CVODE (bdf)");
-    } else if (s.method == Method::kArkImex) {
-      ArkodeSettings as{s.rtol, s.atol, AtolByState(m), s.ark_order, 1000000};
-      integ_ = MakeArkode(n_, as);
-      if (!integ_)
-        throw std::runtime_error("this build of Decel has no SUNDIALS ARKODE (ark_imex)");
     } else {
       Dopri5Settings ds{s.rtol, s.atol};
       ds.atol_state = AtolByState(m);
