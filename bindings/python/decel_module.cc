@@ -90,7 +90,7 @@ std::shared_ptr<RunOutput> RunDeck(const DeckPtr& deck) {
     decel::sim::MemoryHistory history;
     out->result = decel::sim::Run(*deck->model, &history);
     out->columns = history.columns();
-    out->data = history.data();
+    out->data = history.TakeData();
     out->summary_json = decel::io::MakeSummary(*deck, out->result).dump();
   }
   return out;
@@ -108,7 +108,7 @@ py::array HistoryArray(RunOutput& r) {
   py::array_t<double> a({static_cast<py::ssize_t>(nrow), static_cast<py::ssize_t>(ncol)},
                         {row_stride, static_cast<py::ssize_t>(sizeof(double))}, buf->data(), owner);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return std::move(a);
+  return a;
 }
 
 /// A numpy float64 array of shape `shape` copied from `v`.

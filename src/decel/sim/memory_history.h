@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "decel/sim/recorder.h"
@@ -52,6 +53,9 @@ class MemoryHistory final : public HistorySink {
     return s;
   }
   const std::vector<double>& data() const { return data_; }
+  /// Moves the rows out (row-major), leaving the sink empty: a caller that keeps them (the
+  /// Python package) saves a copy of the whole history.
+  std::vector<double> TakeData() { return std::move(data_); }
 
  private:
   std::vector<std::string> columns_;
