@@ -99,12 +99,15 @@ void CheckDerivatives(const char* label, const CompiledDeck& deck, int calls) {
   if (c.allocations != 0) g_ok = false;
 }
 
-// Allocations of one Run of the deck `text`; with DOPRI5 at rtol (atol = 100·rtol) if rtol > 0.
-Count RunCount(const std::string& text, double rtol, bool memory, long* steps) {
+// Allocations of one Run of the deck `text`; with DOPRI5 (DOP853 if `dop853`) at rtol
+// (atol = 100·rtol) if rtol > 0.
+Count RunCount(const std::string& text, double rtol, bool memory, long* steps,
+               bool dop853 = false) {
   const CompiledDeck deck =
       decel::io::LoadDeckFromText(text, "alloc_check.yaml", decel::bench::NescDir());
-  const decel::sim::Model m =
+  decel::sim::Model m =
       rtol > 0.0 ? decel::bench::WithDopri5(*deck.model, rtol, 100.0 * rtol) : *deck.model;
+  if (dop853) m.integrator.method = decel::sim::Method::kDop853;
   decel::sim::RunResult r;
   const Count c = Measure([&] {
     if (memory) {
@@ -128,11 +131,12 @@ std::string EndTime(double t) { return "end_time: " + std::to_string(t) + " s\n"
 
 // Runs the deck to end times t1 and t2 and compares the allocations of the two runs.
 void CheckRun(const char* label, DeckAt deck_at, double t1, double t2, bool memory,
-              double rtol = 0.0) {
+              double rtol = 0.0, bool dop853 = false) {
   long s1 = 0, s2 = 0;
-  RunCount(deck_at(t1), rtol, memory, &s1);  // warm-up: first-use statics (column names) are set-up
-  const Count c1 = RunCount(deck_at(t1), rtol, memory, &s1);
-  const Count c2 = RunCount(deck_at(t2), rtol, memory, &s2);
+  // warm-up: first-use statics (column names) are set-up
+  RunCount(deck_at(t1), rtol, memory, &s1, dop853);
+  const Count c1 = RunCount(deck_at(t1), rtol, memory, &s1, dop853);
+  const Count c2 = RunCount(deck_at(t2), rtol, memory, &s2, dop853);
   const bool equal = c1.allocations == c2.allocations;
   std::printf(
       "%-44s %4g s: %6ld steps %6ld allocs %9ld B | %4g s: %6ld steps %6ld allocs %9ld B"
@@ -234,6 +238,24 @@ int main() {
                "/examples/crew_escape/low_altitude_ejection.yaml\n" + EndTime(t);
       },
       5.0, 11.0, false);
+
+  // DOP853 (its dense output's extra stages are evaluated on demand, into scratch allocated
+  // at construction): NESC case 6, and issue 18's simple descents before the ground.
+  CheckRun("NESC case 6, DOP853 rtol 1e-12 atol 1e-10", case6_rk4, 1.0, 30.0, false, 1e-12, true);
+  CheckRun(
+      "simple descent, point mass, DOP853",
+      [](double t) {
+        return "include: " + std::string(DECEL_SOURCE_DIR) +
+               "/bench/simple_descent/point_mass_cd_dop853.yaml\n" + EndTime(t);
+      },
+      20.0, 300.0, false);
+  CheckRun(
+      "simple descent, simple parachute, DOP853",
+      [](double t) {
+        return "include: " + std::string(DECEL_SOURCE_DIR) +
+               "/bench/simple_descent/simple_chute_dop853.yaml\n" + EndTime(t);
+      },
+      20.0, 300.0, false);
 
   std::printf("\nsim::Run, MemoryHistory sink (informative)\n");
   CheckRun("NESC case 6, RK4 0.01 s", case6_rk4, 1.0, 30.0, true);

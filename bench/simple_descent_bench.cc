@@ -1,8 +1,8 @@
 // Issue 18's simple descent (bench/simple_descent/): 100 kg under CD·S = 20 m² from 3000 m at
 // 60 m/s on a flat planet in the US 1976 atmosphere, to the ground. Whole runs of the four decks
 // (point mass with CD, `deployed_at_start` simple parachute; default 0.1 s and sparse
-// history) with a null sink and a MemoryHistory sink, and one point-mass derivative on the flat
-// planet (target ≤ 50 ns). Counters: steps, evaluations, rows.
+// history; DOPRI5 at the defaults and DOP853) with a null sink and a MemoryHistory sink, and one
+// point-mass derivative on the flat planet (target ≤ 50 ns). Counters: steps, evaluations, rows.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -24,11 +24,16 @@ const decel::io::CompiledDeck& Deck(int which) {
       decel::io::LoadDeck(DescentDeck("point_mass_cd.yaml")),
       decel::io::LoadDeck(DescentDeck("point_mass_cd_sparse.yaml")),
       decel::io::LoadDeck(DescentDeck("simple_chute.yaml")),
-      decel::io::LoadDeck(DescentDeck("simple_chute_sparse.yaml"))};
+      decel::io::LoadDeck(DescentDeck("simple_chute_sparse.yaml")),
+      decel::io::LoadDeck(DescentDeck("point_mass_cd_dop853.yaml")),
+      decel::io::LoadDeck(DescentDeck("point_mass_cd_sparse_dop853.yaml")),
+      decel::io::LoadDeck(DescentDeck("simple_chute_dop853.yaml")),
+      decel::io::LoadDeck(DescentDeck("simple_chute_sparse_dop853.yaml"))};
   return decks[which];
 }
 
-// Arg 0: the deck (0 point mass, 1 point mass sparse, 2 simple chute, 3 simple chute sparse);
+// Arg 0: the deck (0 point mass, 1 point mass sparse, 2 simple chute, 3 simple chute sparse;
+// 4–7 the same with DOP853 and max_step 1000 s, the *_dop853.yaml decks);
 // arg 1: 0 null sink, 1 MemoryHistory.
 void BM_SimpleDescent(benchmark::State& state) {
   const decel::sim::Model& m = *Deck(static_cast<int>(state.range(0))).model;
@@ -52,7 +57,7 @@ void BM_SimpleDescent(benchmark::State& state) {
   state.counters["rows"] = static_cast<double>(rows);
 }
 BENCHMARK(BM_SimpleDescent)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {0, 1}})
     ->ArgNames({"deck", "memory"})
     ->Unit(benchmark::kMicrosecond);
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 
@@ -352,6 +353,44 @@ TEST(CoefficientModel, ZeroModelAndInvalidSets) {
   EXPECT_THROW(Coefficient({FlowVariable::kMach, FlowVariable::kMach},
                            GridTable({{0.0, 1.0}, {0.0, 1.0}}, {0, 0, 0, 0})),
                std::invalid_argument);
+}
+
+// A drag-only set takes a shortcut for flow along +x_B (a point mass's): the same bits as the
+// general path, signed zeros included. The reference is the same set with its moments referred
+// to (−0, 0, 0), which the shortcut does not take and which changes no value.
+TEST(CoefficientModel, DragOnlyShortcutGivesTheGeneralPathsBits) {
+  for (const bool table : {false, true}) {
+    CoefficientSet s;
+    s.drag =
+        table ? Table1(FlowVariable::kMach, {0.0, 1.0, 2.0}, {0.8, 1.1, -0.3}) : Coefficient(1.3);
+    CoefficientSet general = s;
+    general.moment_reference_B = Vec3(-0.0, 0.0, 0.0);
+    const CoefficientAeroModel fast(s), slow(general);
+    AeroReference ref;
+    ref.area = 20.0;
+    for (const double u : {1e-3, 8.9, 60.0, 340.0, 2000.0}) {
+      for (const double mach : {0.2, 1.5, 2.5}) {
+        for (const double rho : {0.0, 1e-9, 1.225}) {
+          const AeroInput in = MakeInput(Vec3(u, 0.0, 0.0), Vec3::Zero(), rho, mach);
+          AeroOutput a, b;
+          fast.Evaluate(in, ref, &a);
+          slow.Evaluate(in, ref, &b);
+          EXPECT_EQ(std::memcmp(&a.force_B, &b.force_B, sizeof a.force_B), 0)
+              << u << " " << mach << " " << rho << ": " << a.force_B.transpose() << " vs "
+              << b.force_B.transpose();
+          EXPECT_EQ(std::memcmp(&a.moment_B, &b.moment_B, sizeof a.moment_B), 0) << u;
+          EXPECT_EQ(a.out_of_range, b.out_of_range);
+          // CD = 1.3, or the table: linear in Mach, clamped (and reported) past 2.
+          const double cd = !table        ? 1.3
+                            : mach < 1.0  ? 0.8 + 0.3 * mach
+                            : mach <= 2.0 ? 1.1 - 1.4 * (mach - 1.0)
+                                          : -0.3;
+          EXPECT_NEAR(a.force_B.x(), -cd * in.qbar * 20.0, 1e-12 * in.qbar * 20.0);
+          EXPECT_EQ(a.out_of_range, table && mach > 2.0);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

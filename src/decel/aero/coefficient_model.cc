@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -47,6 +48,15 @@ CoefficientAeroModel::CoefficientAeroModel(CoefficientSet set) : set_(std::move(
         {&set_.roll_damping, "Clp"}, {&set_.pitch_damping, "Cmq"}, {&set_.yaw_damping, "Cnr"}};
     for (const auto& [c, symbol] : all) CheckAxisymmetricTable(*c, symbol);
   }
+  // +0 exactly: a −0 constant would change the sign of a zero component below.
+  auto plus_zero = [](const Coefficient& c) { return c.is_zero() && !std::signbit(c.constant()); };
+  drag_only_ =
+      set_.axes == ForceAxes::kWind && set_.symmetry == Symmetry::kNone && plus_zero(set_.lift) &&
+      plus_zero(set_.side) && plus_zero(set_.roll) && plus_zero(set_.pitch) &&
+      plus_zero(set_.yaw) && plus_zero(set_.roll_damping) && plus_zero(set_.pitch_damping) &&
+      plus_zero(set_.yaw_damping) && set_.moment_reference_B == Vec3::Zero() &&
+      !std::signbit(set_.moment_reference_B.x()) && !std::signbit(set_.moment_reference_B.y()) &&
+      !std::signbit(set_.moment_reference_B.z());
 }
 
 void CoefficientAeroModel::Evaluate(const AeroInput& in, const AeroReference& ref,
@@ -54,6 +64,28 @@ void CoefficientAeroModel::Evaluate(const AeroInput& in, const AeroReference& re
   bool oor = false;
   const double qs = in.qbar * ref.area;
   const Vec3& v = in.v_air_B;
+  // Drag only, flow along +x_B (u > 0, v = w = +0) and a finite q̄S ≥ 0: the general path's
+  // frame is x_W = (1, +0, +0), y_W = (+0, 1, −0), z_W = (−0, +0, 1) (|v| = sqrt(u²) = u
+  // exactly while u² is a normal number), and its moments are all +0 (each term is +0, and
+  // +0 + ±0 = +0). The same operations on the same operands, without the square roots,
+  // divisions and cross products.
+  if (drag_only_ && v.x() > 0.0 && v.y() == 0.0 && v.z() == 0.0 && !std::signbit(v.y()) &&
+      !std::signbit(v.z()) && v.x() * v.x() >= std::numeric_limits<double>::min() &&
+      v.x() * v.x() <= std::numeric_limits<double>::max() && qs >= 0.0 &&
+      qs <= std::numeric_limits<double>::max() && std::isfinite(ref.span) &&
+      std::isfinite(ref.length) && ref.span >= 0.0 && ref.length >= 0.0 && in.w_air_B.allFinite()) {
+    const double mcd = -set_.drag.Evaluate(in, &oor);
+    const double cy = 0.0, cl = 0.0;
+    const Vec3 force((mcd * 1.0 + cy * 0.0) - cl * -0.0, (mcd * 0.0 + cy * 1.0) - cl * 0.0,
+                     (mcd * 0.0 + cy * -0.0) - cl * 1.0);
+    if (std::isfinite(mcd * qs)) {  // else the general path (NaN moments from 0 × ∞)
+      out->force_B = force * qs;
+      out->moment_B = Vec3::Zero();
+      out->out_of_range = oor;
+      return;
+    }
+    oor = false;
+  }
   const double speed = v.norm();
   Vec3 force;
   Vec3 moment;

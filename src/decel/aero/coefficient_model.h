@@ -84,6 +84,10 @@ class CoefficientAeroModel final : public AeroModel {
 
  private:
   CoefficientSet set_;
+  /// Wind axes, no symmetry, and every coefficient but CD the constant +0 with the moments
+  /// referred to the CG: a point mass's usual set. Evaluate then takes a shortcut for a flow
+  /// along +x_B (a point mass's) that gives the general path's bits.
+  bool drag_only_ = false;
 };
 
 }  // namespace decel::aero

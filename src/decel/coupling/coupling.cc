@@ -10,6 +10,7 @@
 #include "decel/core/diagnostics.h"
 #include "decel/io/deck.h"
 #include "decel/io/deck_node.h"
+#include "decel/sim/dop853.h"
 #include "decel/sim/event_locator.h"
 
 namespace decel::coupling {
@@ -175,8 +176,9 @@ std::unique_ptr<Coupling> Coupling::FromTree(io::DeckNode tree, const std::strin
     }
     if (model->integrator.method == sim::Method::kBdf) {
       const io::DeckNode* integ = tree.Find("integrator");
-      io::AddError(diag, integ ? *integ : section,
-                   "a coupling integrates with rk4 or dopri5 (method: bdf is not available)");
+      io::AddError(
+          diag, integ ? *integ : section,
+          "a coupling integrates with rk4, dopri5 or dop853 (method: bdf is not available)");
     }
   }
   if (!diag.empty() || !model) throw InputError(diag);
@@ -223,7 +225,12 @@ Coupling::Coupling(std::shared_ptr<const sim::Model> model, const Settings& s)
       if (!std::isnan(a)) ds.atol_state[j] = a;
     }
     for (size_t j = n_; j < n; ++j) ds.atol_state[j] = std::numeric_limits<double>::max();
-    integ_ = std::make_unique<sim::Dopri5>(n, std::move(ds));
+    if (is.method == sim::Method::kDop853) {
+      integ_ = std::make_unique<sim::Dop853>(
+          n, sim::Dop853Settings{ds.rtol, ds.atol, std::move(ds.atol_state)});
+    } else {
+      integ_ = std::make_unique<sim::Dopri5>(n, std::move(ds));
+    }
   }
 }
 

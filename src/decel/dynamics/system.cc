@@ -245,8 +245,13 @@ void System::SampleWith(size_t i, double t, const Mat3& R_IF, const double* x,
     aero::ComputeAirAngles(&in);
   } else {
     // Flow along +x: what ComputeAirAngles gives, without its atan2, asin and acos
-    // (atan2(0, v) = asin(0) = acos(v/v) = 0; |(v, 0, 0)| = v exactly).
-    in.speed = in.v_air_B.norm();
+    // (atan2(0, v) = asin(0) = acos(v/v) = 0). |(v, 0, 0)| = sqrt(v²) is v exactly (correct
+    // rounding) while v² is a normal number or v = 0, so it is not recomputed then.
+    const double v = in.v_air_B.x();
+    const double v2 = v * v;
+    const bool exact = v == 0.0 || (v2 >= std::numeric_limits<double>::min() &&
+                                    v2 <= std::numeric_limits<double>::max());
+    in.speed = exact ? v : in.v_air_B.norm();
     in.alpha = in.beta = in.alpha_total = 0.0;
   }
   in.qbar = 0.5 * in.density * in.speed * in.speed;

@@ -55,6 +55,8 @@ const char* MethodName(sim::Method m) {
       return "dopri5";
     case sim::Method::kBdf:
       return "bdf";
+    case sim::Method::kDop853:
+      return "dop853";
   }
   return "?";
 }
@@ -432,6 +434,8 @@ sim::RunState CheckpointFromJson(const json& j, const std::string& where,
     st.method = sim::Method::kDopri5;
   } else if (method == "bdf") {
     st.method = sim::Method::kBdf;
+  } else if (method == "dop853") {
+    st.method = sim::Method::kDop853;
   } else {
     r.Fail("integrator.method", "unknown method " + method);
   }

@@ -197,9 +197,10 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
         "models were evaluated outside their tables or validity ranges "
         "(values clamped to the edge); see out_of_range"};
   }
-  const char* method = m.integrator.method == sim::Method::kRk4   ? "rk4"
-                       : m.integrator.method == sim::Method::kBdf ? "bdf"
-                                                                  : "dopri5";
+  const char* method = m.integrator.method == sim::Method::kRk4      ? "rk4"
+                       : m.integrator.method == sim::Method::kBdf    ? "bdf"
+                       : m.integrator.method == sim::Method::kDop853 ? "dop853"
+                                                                     : "dopri5";
   j["integrator"] = {{"method", method},
                      {"steps", r.steps},
                      {"rejected_steps", r.rejected},

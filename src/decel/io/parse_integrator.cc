@@ -19,10 +19,11 @@ void ParseIntegrator(const MapReader& top, sim::Model* model) {
   MapReader ir = top.Map("integrator");
   sim::IntegratorSettings& is = model->integrator;
   if (ir.valid()) {
-    const std::string method = ir.Choice("method", {"dopri5", "rk4", "bdf"}, "dopri5");
-    is.method = method == "rk4"   ? sim::Method::kRk4
-                : method == "bdf" ? sim::Method::kBdf
-                                  : sim::Method::kDopri5;
+    const std::string method = ir.Choice("method", {"dopri5", "rk4", "bdf", "dop853"}, "dopri5");
+    is.method = method == "rk4"      ? sim::Method::kRk4
+                : method == "bdf"    ? sim::Method::kBdf
+                : method == "dop853" ? sim::Method::kDop853
+                                     : sim::Method::kDopri5;
     if (is.method == sim::Method::kBdf && !sim::HaveCvode()) {
       ir.Error("method",
                "this build of Decel has no SUNDIALS CVODE: bdf is not available "

@@ -16,7 +16,7 @@
 
 namespace decel::sim {
 
-enum class Method { kRk4, kDopri5, kBdf };
+enum class Method { kRk4, kDopri5, kBdf, kDop853 };
 
 struct IntegratorSettings {
   Method method = Method::kDopri5;

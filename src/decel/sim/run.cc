@@ -16,6 +16,7 @@
 #include "decel/dynamics/observer.h"
 #include "decel/sim/checkpoint.h"
 #include "decel/sim/cvode_integrator.h"
+#include "decel/sim/dop853.h"
 #include "decel/sim/event_locator.h"
 #include "decel/sim/integrator.h"
 
@@ -144,6 +145,8 @@ class Runner {
     } else if (s.method == Method::kBdf) {
       integ_ = MakeCvode(n_, CvodeSettings{s.rtol, s.atol, AtolByState(m), 1000000, 5});
       if (!integ_) throw std::runtime_error("this build of Decel has no SUNDIALS CVODE (bdf)");
+    } else if (s.method == Method::kDop853) {
+      integ_ = std::make_unique<Dop853>(n_, Dop853Settings{s.rtol, s.atol, AtolByState(m)});
     } else {
       Dopri5Settings ds{s.rtol, s.atol};
       ds.atol_state = AtolByState(m);
