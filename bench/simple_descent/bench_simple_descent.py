@@ -4,7 +4,8 @@
 Times, in this one process (so the ratio means the same on any machine):
   - Decel: `decel.load(deck).run()` (compile once, run N times) for the four decks of this
     folder: the point mass with CD and the `deployed_at_start` simple parachute, each with
-    the default 0.1 s history and with a sparse one;
+    the default 0.1 s history and with a sparse one, each with DOPRI5 (the default) and
+    DOP853 (*_dop853.yaml);
   - a SciPy hand model of the same ODE (solve_ivp, DOP853, Decel's default rtol 1e-10 and
     atol 1e-8, the ground as a terminal event, rows at 0.1 s by t_eval or none);
 and, with --process, the whole `decel run DECK -o DIR` process (median of N runs; no
@@ -30,6 +31,7 @@ import reference  # noqa: E402  (same folder)
 
 DECKS = ["point_mass_cd.yaml", "point_mass_cd_sparse.yaml", "simple_chute.yaml",
          "simple_chute_sparse.yaml"]
+DECKS += [d.replace(".yaml", "_dop853.yaml") for d in DECKS]  # the same with DOP853
 
 
 def median_time(fn, repeat, inner):
