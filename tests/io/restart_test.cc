@@ -241,6 +241,26 @@ TEST(RestartRk4, AtAnEventAndBetweenGridPoints) {
   ExpectContinues(writing, RunWith(*deck.model, {}, &at_time), at_time.time);
 }
 
+// DOP853 (its dense output made on demand, its step size and FSAL derivative carried): the
+// same checkpoints as RK4 above, each restart continuing the writing run bit for bit.
+TEST(RestartDop853, AtAnEventAndBetweenSteps) {
+  auto text = decel::test_support::ReadFile(kSrc + "/examples/dcldyn/heavy_cargo.yaml");
+  const std::string from = "integrator: {method: dopri5, rtol: 1e-8, atol: 1e-6, max_step: 0.05 s}";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(),
+               "integrator: {method: dop853, rtol: 1e-8, atol: 1e-6, max_step: 0.05 s}");
+  const auto deck = decel::io::LoadDeckFromText(text, "dop853.yaml", kSrc + "/examples/dcldyn");
+  const auto plain = RunWith(*deck.model, {});
+  const auto writing = RunWith(*deck.model, {{"main.line_stretch", 0.0}, {"", 7.0021}});
+  ASSERT_EQ(writing.checkpoints.size(), 2u);
+  const RunState at_event = RoundTrip(writing.checkpoints[0]);
+  const RunState at_time = RoundTrip(writing.checkpoints[1]);
+  ExpectContinues(writing, RunWith(*deck.model, {{"", 7.0021}}, &at_event), at_event.time);
+  ExpectContinues(writing, RunWith(*deck.model, {}, &at_time), at_time.time);
+  // The event checkpoint leaves the run as it was up to the time checkpoint's clamped step.
+  EXPECT_NEAR(writing.r.time, plain.r.time, 1e-3 * std::max(1.0, plain.r.time / 1000.0));
+}
+
 TEST(CheckpointFile, DoublesRoundTripExactly) {
   RunState s;
   const double specials[] = {0.0,
