@@ -282,30 +282,8 @@ void Dop853::Dense(double th, double* out) const {
 
 double Dop853::InitialStep(const Rhs& f, double t, const double* x, const double* f0,
                            double h_max) {
-  const size_t n = n_;
-  double dnf = 0.0, dny = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const double sk = atol_[i] + s_.rtol * std::abs(x[i]);
-    dnf += (f0[i] / sk) * (f0[i] / sk);
-    dny += (x[i] / sk) * (x[i] / sk);
-  }
-  double h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : std::sqrt(dny / dnf) * 0.01;
-  h = std::min(h, h_max);
-  double* k2 = work_.data() + n;
-  for (size_t i = 0; i < n; ++i) tmp_[i] = x[i] + h * f0[i];
-  f.Eval(t + h, tmp_.data(), k2);
-  ++evaluations_;
-  double der2 = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const double sk = atol_[i] + s_.rtol * std::abs(x[i]);
-    const double d = (k2[i] - f0[i]) / sk;
-    der2 += d * d;
-  }
-  der2 = std::sqrt(der2) / h;
-  const double der12 = std::max(std::abs(der2), std::sqrt(dnf));
-  const double h1 =
-      der12 <= 1e-15 ? std::max(1e-6, std::abs(h) * 1e-3) : std::pow(0.01 / der12, 1.0 / 8.0);
-  return std::min({100.0 * h, h1, h_max});
+  return HairerInitialStep(f, t, x, f0, n_, atol_.data(), s_.rtol, h_max, order(), tmp_.data(),
+                           work_.data() + n_, &evaluations_);
 }
 
 }  // namespace decel::sim

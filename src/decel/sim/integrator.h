@@ -136,6 +136,15 @@ class Rk4 final : public Integrator {
   double h_ = 0.0;
 };
 
+/// Hairer's starting step for an explicit method of order `order` with an error estimate
+/// (Hairer, Nørsett & Wanner, Solving ODEs I, 2nd ed., §II.4, "Starting step size"; the HINIT
+/// of dopri5.f and dop853.f): from the weighted norms of x, f0 = f(t, x) and of the change of f
+/// over an explicit Euler step, at most 100·h0 and h_max. `atol` per state, `tmp` and `k2`
+/// scratch of n values; one evaluation of f, counted in *evaluations.
+double HairerInitialStep(const Rhs& f, double t, const double* x, const double* f0, size_t n,
+                         const double* atol, double rtol, double h_max, int order, double* tmp,
+                         double* k2, long* evaluations);
+
 struct Dopri5Settings {
   double rtol = 1e-9;
   double atol = 1e-9;
