@@ -230,14 +230,7 @@ StepOutcome Dop853::Step(const Rhs& f, double t, const double* x, const double* 
   double* r2 = r1 + n;
   double* r3 = r2 + n;
   double* r4 = r3 + n;
-  for (size_t i = 0; i < n; ++i) {
-    const double dy = x1[i] - x[i];
-    const double bspl = h * f0[i] - dy;
-    r1[i] = x[i];
-    r2[i] = dy;
-    r3[i] = bspl;
-    r4[i] = dy - h * f1[i] - bspl;
-  }
+  DenseHermiteTerms(n, h, x, x1, f0, f1, r1, r2, r3, r4);
   dense_rhs_ = &f;
   dense_ready_ = false;
   return out;

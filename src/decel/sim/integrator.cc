@@ -134,13 +134,8 @@ StepOutcome Dopri5::Step(const Rhs& f, double t, const double* x, const double* 
   if (out.accepted) {
     last_t_ = t;
     last_h_ = h;
+    DenseHermiteTerms(n, h, x, x1, k1, k7, r1_.data(), r2_.data(), r3_.data(), r4_.data());
     for (size_t i = 0; i < n; ++i) {
-      const double dy = x1[i] - x[i];
-      const double bspl = h * k1[i] - dy;
-      r1_[i] = x[i];
-      r2_[i] = dy;
-      r3_[i] = bspl;
-      r4_[i] = dy - h * k7[i] - bspl;
       r5_[i] =
           h * (d1 * k1[i] + d3 * k3_[i] + d4 * k4_[i] + d5 * k5_[i] + d6 * k6_[i] + d7 * k7[i]);
     }
@@ -152,6 +147,18 @@ void Dopri5::Dense(double th, double* out) const {
   const double th1 = 1.0 - th;
   for (size_t i = 0; i < n_; ++i) {
     out[i] = r1_[i] + th * (r2_[i] + th1 * (r3_[i] + th * (r4_[i] + th1 * r5_[i])));
+  }
+}
+
+void DenseHermiteTerms(size_t n, double h, const double* x, const double* x1, const double* f0,
+                       const double* f1, double* r1, double* r2, double* r3, double* r4) {
+  for (size_t i = 0; i < n; ++i) {
+    const double dy = x1[i] - x[i];
+    const double bspl = h * f0[i] - dy;
+    r1[i] = x[i];
+    r2[i] = dy;
+    r3[i] = bspl;
+    r4[i] = dy - h * f1[i] - bspl;
   }
 }
 

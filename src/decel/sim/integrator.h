@@ -136,6 +136,13 @@ class Rk4 final : public Integrator {
   double h_ = 0.0;
 };
 
+/// The first four coefficients of the dense output shared by DOPRI5 and DOP853 (Hairer et al.,
+/// §II.6 and §II.10, the CONT arrays of dopri5.f and dop853.f) over an accepted step of length
+/// h from x (derivative f0) to x1 (derivative f1): r1 = x, r2 = x1 − x, r3 = h·f0 − r2,
+/// r4 = r2 − h·f1 − r3.
+void DenseHermiteTerms(size_t n, double h, const double* x, const double* x1, const double* f0,
+                       const double* f1, double* r1, double* r2, double* r3, double* r4);
+
 /// Hairer's starting step for an explicit method of order `order` with an error estimate
 /// (Hairer, Nørsett & Wanner, Solving ODEs I, 2nd ed., §II.4, "Starting step size"; the HINIT
 /// of dopri5.f and dop853.f): from the weighted norms of x, f0 = f(t, x) and of the change of f
