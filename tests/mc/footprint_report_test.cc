@@ -157,6 +157,30 @@ TEST(FootprintThroughTime, EllipseAndSharesOfAStraightLineSpread) {
   EXPECT_TRUE(fs::exists(dir / "out" / "footprint_through_time.csv"));
 }
 
+// Only the east speed dispersed: every point lies on the east-west line, the minor axis is
+// round-off (below 1e-6 of the major) and has no shares; the major axis is all the east group's.
+TEST(FootprintThroughTime, AnAxisOfRoundOffHasNoShares) {
+  std::string deck = kThroughTimeDeck;
+  const std::string north =
+      "    - {path: \"bodies[0].initial.velocity_ned[0]\", uniform: {min: -10 m/s, max: 10 m/s}, "
+      "group: north}\n";
+  ASSERT_NE(deck.find(north), std::string::npos);
+  deck.erase(deck.find(north), north.size());
+  const fs::path dir = test_support::UniqueTempDir("decel_footprint_time_line_");
+  std::ofstream(dir / "deck.yaml") << deck;
+  const Campaign c = LoadCampaign((dir / "deck.yaml").string());
+  CampaignOptions o;
+  o.out_dir = (dir / "out").string();
+  o.threads = 2;
+  RunCampaign(c, o);
+  WriteReports(c, o.out_dir);
+  const auto j = nlohmann::json::parse(test_support::ReadFile(dir / "out" / "summary.json"));
+  const auto& r = j.at("footprint_through_time").at("rows").at(4);  // 10 s
+  EXPECT_LT(r.at("semi_minor_m").get<double>(), 1e-6 * r.at("semi_major_m").get<double>());
+  EXPECT_TRUE(r.at("first_order_minor").at("east").is_null());
+  EXPECT_GT(r.at("first_order_major").at("east").get<double>(), 0.99);
+}
+
 // Bad `through_time` entries are located errors, and nothing is run.
 TEST(FootprintThroughTime, BadEntriesAreLocatedErrors) {
   const std::string base = kThroughTimeDeck;

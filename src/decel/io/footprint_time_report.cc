@@ -205,6 +205,15 @@ void WriteFootprintThroughTime(const Campaign& c, const fs::path& dir, ojson* su
         if (var_full[a] > 0.0) one[a][g] = v / var_full[a];
       }
     }
+    // An axis shorter than 1e-6 of the other is round-off (every point on one line): its
+    // variance has no shares.
+    const bool axis_ok[2] = {el.semi_major > 0.0,
+                             el.semi_minor > 1e-6 * el.semi_major && el.semi_minor > 0.0};
+    for (int a = 0; a < 2; ++a) {
+      if (axis_ok[a]) continue;
+      fo_ok[a].assign(ng, 0);
+      one[a].assign(ng, kNaN);
+    }
     auto share = [&](int a, size_t g) { return fo_ok[a][g] ? fo[a][g] : kNaN; };
     ojson row = {{"time_s", fp.times[k]},
                  {"points", el.n},
@@ -236,8 +245,8 @@ void WriteFootprintThroughTime(const Campaign& c, const fs::path& dir, ojson* su
     }
     csv += "\n";
     table += fmt::format("| {} | {} | {} | {} | {} |", fp.times[k], el.n,
-                         enough ? fmt::format("{:.2f}", el.semi_major / 1000.0) : "—",
-                         enough ? fmt::format("{:.2f}", el.semi_minor / 1000.0) : "—",
+                         enough ? fmt::format("{:.4g}", el.semi_major / 1000.0) : "—",
+                         enough ? fmt::format("{:.4g}", el.semi_minor / 1000.0) : "—",
                          enough ? fmt::format("{:.1f}", el.clock_angle_deg) : "—");
     for (size_t g = 0; g < ng; ++g)
       table += fmt::format(" {} / {} |", Short(share(0, g)), Short(share(1, g)));
