@@ -56,16 +56,20 @@ monte_carlo:
   footprint: {latitude: lat, longitude: lon}
 )yaml");
 
-TEST(FootprintReport, MeanPointOfPointsAcrossTheAntimeridian) {
-  const fs::path dir = test_support::UniqueTempDir("decel_footprint_report_");
-  std::ofstream(dir / "deck.yaml") << kDeck;
+// Runs the campaign of `deck` (2 threads) in `dir` (DIR/out) and returns its summary.json.
+nlohmann::json RunAndReport(const std::string& deck, const fs::path& dir) {
+  std::ofstream(dir / "deck.yaml") << deck;
   const Campaign c = LoadCampaign((dir / "deck.yaml").string());
   CampaignOptions o;
   o.out_dir = (dir / "out").string();
   o.threads = 2;
   RunCampaign(c, o);
   WriteReports(c, o.out_dir);
-  const auto j = nlohmann::json::parse(test_support::ReadFile(dir / "out" / "summary.json"));
+  return nlohmann::json::parse(test_support::ReadFile(dir / "out" / "summary.json"));
+}
+
+TEST(FootprintReport, MeanPointOfPointsAcrossTheAntimeridian) {
+  const auto j = RunAndReport(kDeck, test_support::UniqueTempDir("decel_footprint_report_"));
   const auto& f = j.at("footprint");
   const double lon0 = f.at("origin_longitude_deg").get<double>();
   EXPECT_NEAR(std::abs(lon0), 180.0, 0.01);
@@ -119,12 +123,7 @@ TEST(FootprintThroughTime, EllipseAndSharesOfAStraightLineSpread) {
   // Six instants, two generated metrics each, kept out of the metric tables.
   ASSERT_EQ(c.spec.metrics.size(), 2u + 12u);
   EXPECT_FALSE(c.spec.metrics[2].listed);
-  CampaignOptions o;
-  o.out_dir = (dir / "out").string();
-  o.threads = 2;
-  RunCampaign(c, o);
-  WriteReports(c, o.out_dir);
-  const auto j = nlohmann::json::parse(test_support::ReadFile(dir / "out" / "summary.json"));
+  const auto j = RunAndReport(kThroughTimeDeck, dir);
   EXPECT_FALSE(j.at("metrics").contains("footprint_t2.5s.latitude"));
   const auto& rows = j.at("footprint_through_time").at("rows");
   ASSERT_EQ(rows.size(), 6u);
@@ -166,15 +165,7 @@ TEST(FootprintThroughTime, AnAxisOfRoundOffHasNoShares) {
       "group: north}\n";
   ASSERT_NE(deck.find(north), std::string::npos);
   deck.erase(deck.find(north), north.size());
-  const fs::path dir = test_support::UniqueTempDir("decel_footprint_time_line_");
-  std::ofstream(dir / "deck.yaml") << deck;
-  const Campaign c = LoadCampaign((dir / "deck.yaml").string());
-  CampaignOptions o;
-  o.out_dir = (dir / "out").string();
-  o.threads = 2;
-  RunCampaign(c, o);
-  WriteReports(c, o.out_dir);
-  const auto j = nlohmann::json::parse(test_support::ReadFile(dir / "out" / "summary.json"));
+  const auto j = RunAndReport(deck, test_support::UniqueTempDir("decel_footprint_time_line_"));
   const auto& r = j.at("footprint_through_time").at("rows").at(4);  // 10 s
   EXPECT_LT(r.at("semi_minor_m").get<double>(), 1e-6 * r.at("semi_major_m").get<double>());
   EXPECT_TRUE(r.at("first_order_minor").at("east").is_null());
