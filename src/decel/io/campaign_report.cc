@@ -242,30 +242,18 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
         if (std::isfinite(la) && std::isfinite(lo)) f(la, lo);
       });
     };
-    const double d2r = std::numbers::pi / 180.0;
     const env::Planet& planet = c.model->system.environment().planet;
     double lat0 = 0, lon0 = 0;
     if (fp.origin) {
       lat0 = fp.origin->first;
       lon0 = fp.origin->second;
     } else {
-      // The mean point; each longitude taken within 180° of the first one, so points on both
-      // sides of the ±180° meridian average to a point between them, not to the far side.
-      size_t k = 0;
-      double first = 0.0;
-      each_point([&](double la, double lo) {
-        if (k == 0) first = lo;
-        if (lo - first > 180.0) lo -= 360.0;
-        if (lo - first < -180.0) lo += 360.0;
-        ++k;
-        lat0 += (la - lat0) / static_cast<double>(k);
-        lon0 += (lo - lon0) / static_cast<double>(k);
-      });
-      if (lon0 > 180.0) lon0 -= 360.0;
-      if (lon0 <= -180.0) lon0 += 360.0;
+      mc::MeanPoint mean;
+      each_point([&](double la, double lo) { mean.Add(la, lo); });
+      lat0 = mean.latitude_deg();
+      lon0 = mean.longitude_deg();
     }
-    const Vec3 p0 = planet.GeodeticToFixed({lat0 * d2r, lon0 * d2r, 0.0});
-    const Mat3 r_fn = planet.NedToFixed(lat0 * d2r, lon0 * d2r);
+    const mc::TangentFrame frame(planet, lat0, lon0);
     size_t inside = 0, np = 0;
     double me = 0, mn = 0, see = 0, snn = 0, sen = 0;
     const std::string pts_path = (dir / "footprint.csv").string();
@@ -273,8 +261,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
     if (!pts) throw std::runtime_error(fmt::format("cannot write '{}'", pts_path));
     fmt::print(pts, "case_order,east_m,north_m\n");
     each_point([&](double la, double lo) {
-      const Vec3 d = r_fn.transpose() * (planet.GeodeticToFixed({la * d2r, lo * d2r, 0.0}) - p0);
-      const double e = d.y(), no = d.x();
+      const auto [e, no] = frame.EastNorth(la, lo);
       fmt::print(pts, "{},{},{}\n", np, e, no);
       ++np;
       const double de = e - me, dn = no - mn;

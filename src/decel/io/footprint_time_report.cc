@@ -58,44 +58,6 @@ Columns ReadColumns(const fs::path& path, const CampaignSpec& s, bool inputs) {
   return c;
 }
 
-// Local east/north [m] of geodetic points about an origin, in the tangent frame at the origin.
-struct LocalFrame {
-  LocalFrame(const env::Planet& p, double lat0_deg, double lon0_deg) : planet(p) {
-    const double d2r = std::numbers::pi / 180.0;
-    p0 = planet.GeodeticToFixed({lat0_deg * d2r, lon0_deg * d2r, 0.0});
-    r_fn = planet.NedToFixed(lat0_deg * d2r, lon0_deg * d2r);
-  }
-  std::pair<double, double> EastNorth(double lat_deg, double lon_deg) const {
-    const double d2r = std::numbers::pi / 180.0;
-    const Vec3 d =
-        r_fn.transpose() * (planet.GeodeticToFixed({lat_deg * d2r, lon_deg * d2r, 0.0}) - p0);
-    return {d.y(), d.x()};
-  }
-  const env::Planet& planet;
-  Vec3 p0;
-  Mat3 r_fn;
-};
-
-// The mean point of the finite (lat, lon) pairs, each longitude taken within 180° of the
-// first one (points on both sides of ±180° average between them).
-std::pair<double, double> MeanPoint(const std::vector<double>& lat, const std::vector<double>& lon,
-                                    size_t* count) {
-  double lat0 = 0.0, lon0 = 0.0, first = 0.0;
-  size_t k = 0;
-  for (size_t j = 0; j < lat.size(); ++j) {
-    if (!std::isfinite(lat[j]) || !std::isfinite(lon[j])) continue;
-    double lo = lon[j];
-    if (k == 0) first = lo;
-    if (lo - first > 180.0) lo -= 360.0;
-    if (lo - first < -180.0) lo += 360.0;
-    ++k;
-    lat0 += (lat[j] - lat0) / static_cast<double>(k);
-    lon0 += (lo - lon0) / static_cast<double>(k);
-  }
-  *count = k;
-  return {lat0, lon0};
-}
-
 // Sample variance (n − 1) of the finite values; NaN with fewer than 2.
 double Variance(const std::vector<double>& v) {
   const mc::MetricStatistics st = mc::Describe(v, 0, 0);
@@ -104,7 +66,7 @@ double Variance(const std::vector<double>& v) {
 
 // The projections of a campaign's positions at instant k on the axes (unit vectors in
 // east/north) of the full campaign's ellipse at that instant, about `frame`'s origin.
-void Project(const Columns& c, size_t k, const LocalFrame& frame, double sin_c, double cos_c,
+void Project(const Columns& c, size_t k, const mc::TangentFrame& frame, double sin_c, double cos_c,
              std::vector<double>* major, std::vector<double>* minor) {
   major->assign(c.n, kNaN);
   minor->assign(c.n, kNaN);
@@ -166,9 +128,14 @@ void WriteFootprintThroughTime(const Campaign& c, const fs::path& dir, ojson* su
 
   std::vector<double> east, north, major, minor, gmajor, gminor;
   for (size_t k = 0; k < nt; ++k) {
-    size_t count = 0;
-    const auto [lat0, lon0] = MeanPoint(full.lat[k], full.lon[k], &count);
-    const LocalFrame frame(planet, lat0, lon0);
+    mc::MeanPoint mean;
+    for (size_t j = 0; j < full.n; ++j) {
+      if (std::isfinite(full.lat[k][j]) && std::isfinite(full.lon[k][j]))
+        mean.Add(full.lat[k][j], full.lon[k][j]);
+    }
+    const size_t count = mean.count();
+    const double lat0 = mean.latitude_deg(), lon0 = mean.longitude_deg();
+    const mc::TangentFrame frame(planet, lat0, lon0);
     east.clear();
     north.clear();
     for (size_t j = 0; j < full.n; ++j) {

@@ -72,4 +72,34 @@ bool InsidePolygon(const std::vector<std::pair<double, double>>& poly, double e,
   return inside;
 }
 
+void MeanPoint::Add(double lat_deg, double lon_deg) {
+  if (k_ == 0) first_ = lon_deg;
+  if (lon_deg - first_ > 180.0) lon_deg -= 360.0;
+  if (lon_deg - first_ < -180.0) lon_deg += 360.0;
+  ++k_;
+  lat_ += (lat_deg - lat_) / static_cast<double>(k_);
+  lon_ += (lon_deg - lon_) / static_cast<double>(k_);
+}
+
+double MeanPoint::longitude_deg() const {
+  double lon = lon_;
+  if (lon > 180.0) lon -= 360.0;
+  if (lon <= -180.0) lon += 360.0;
+  return lon;
+}
+
+TangentFrame::TangentFrame(const env::Planet& planet, double lat0_deg, double lon0_deg)
+    : planet_(planet) {
+  const double d2r = std::numbers::pi / 180.0;
+  p0_ = planet_.GeodeticToFixed({lat0_deg * d2r, lon0_deg * d2r, 0.0});
+  r_fn_ = planet_.NedToFixed(lat0_deg * d2r, lon0_deg * d2r);
+}
+
+std::pair<double, double> TangentFrame::EastNorth(double lat_deg, double lon_deg) const {
+  const double d2r = std::numbers::pi / 180.0;
+  const Vec3 d =
+      r_fn_.transpose() * (planet_.GeodeticToFixed({lat_deg * d2r, lon_deg * d2r, 0.0}) - p0_);
+  return {d.y(), d.x()};
+}
+
 }  // namespace decel::mc

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "decel/env/planet.h"
+
 namespace decel::mc {
 
 struct Ellipse {
@@ -30,6 +32,33 @@ Ellipse ConfidenceEllipse(const std::vector<double>& east, const std::vector<dou
 /// denominators) [m²].
 Ellipse EllipseFromMoments(std::size_t n, double mean_east, double mean_north, double var_east,
                            double var_north, double cov_en, double probability = 0.95);
+
+/// The running mean of geodetic points [deg], each longitude taken within 180° of the first
+/// one, so points on both sides of the ±180° meridian average to a point between them.
+class MeanPoint {
+ public:
+  void Add(double lat_deg, double lon_deg);
+  size_t count() const { return k_; }
+  double latitude_deg() const { return lat_; }
+  double longitude_deg() const;  ///< in (−180°, 180°]
+
+ private:
+  size_t k_ = 0;
+  double lat_ = 0.0, lon_ = 0.0, first_ = 0.0;
+};
+
+/// East/north [m] of geodetic points in the tangent (north/east) frame of the planet's
+/// ellipsoid at an origin on its surface.
+class TangentFrame {
+ public:
+  TangentFrame(const env::Planet& planet, double lat0_deg, double lon0_deg);
+  std::pair<double, double> EastNorth(double lat_deg, double lon_deg) const;
+
+ private:
+  const env::Planet& planet_;
+  Vec3 p0_;
+  Mat3 r_fn_;
+};
 
 /// True if (e, n) is inside the polygon (vertices in order, east/north in m), by the even–odd
 /// crossing rule; a point on an edge counts as inside.
