@@ -211,6 +211,19 @@ TEST(DeckErrors, IncludeCycleIsAnError) {
 
 // Absolute tolerances by kind of state carry their units (SI inside), a wrong one is an
 // error at its key, and the state layout tells each state's kind.
+TEST(DeckErrors, BdfMaximumOrder) {
+  const std::string with =
+      Replace(kGood, "end_time: 10 s", "end_time: 10 s\nintegrator: {max_order: 2}");
+  EXPECT_EQ(io::LoadDeckFromText(with, "order.yaml").model->integrator.max_order, 2);
+  EXPECT_EQ(io::LoadDeckFromText(kGood, "order.yaml").model->integrator.max_order, 5);
+  for (const char* bad : {"0", "6", "2.5"}) {
+    const std::string e =
+        Errors(Replace(kGood, "end_time: 10 s",
+                       std::string("end_time: 10 s\nintegrator: {max_order: ") + bad + "}"));
+    EXPECT_NE(e.find("test.yaml:12:25: error: integrator.max_order:"), std::string::npos) << e;
+  }
+}
+
 TEST(DeckErrors, AbsoluteToleranceByKind) {
   const std::string with =
       Replace(kGood, "end_time: 10 s",

@@ -157,5 +157,32 @@ TEST(Cvode, KinematicRowEliminationChangesOnlyTheCost) {
   EXPECT_EQ(kinematic.stats.newton_failures, full.stats.newton_failures);
 }
 
+// y' = −y: the highest order CvodeSettings::max_order allows is the one CVODE uses. At order 1
+// (backward Euler, local error ∝ h²) the step to a local error of 1e-8 is ≈ 1e-4 s, at order 5
+// (∝ h⁶) ≈ 0.05 s: hundreds of times fewer steps (31 k against 91 here; the test asks for 20×),
+// both solutions near e^(−5).
+class Decay final : public Rhs {
+ public:
+  void Eval(double, const double* y, double* f) const override { f[0] = -y[0]; }
+};
+
+TEST(Cvode, HighestOrderIsHeld) {
+  if (!HaveCvode()) GTEST_SKIP() << "built without SUNDIALS";
+  const Decay f;
+  long steps[2] = {0, 0};
+  const int orders[2] = {1, 5};
+  for (int i = 0; i < 2; ++i) {
+    CvodeSettings s;
+    s.rtol = 1e-8;
+    s.atol = 1e-8;
+    s.max_order = orders[i];
+    auto integ = MakeCvode(1, s);
+    std::vector<double> y = {1.0};
+    steps[i] = test_support::IntegrateTo(*integ, f, kEnd, 0.0, &y);
+    EXPECT_NEAR(y[0], std::exp(-kEnd), 1e-5) << "max_order " << orders[i];
+  }
+  EXPECT_GT(steps[0], 20 * steps[1]) << steps[0] << " steps at order 1, " << steps[1] << " at 5";
+}
+
 }  // namespace
 }  // namespace decel::sim

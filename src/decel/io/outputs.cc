@@ -232,6 +232,7 @@ nlohmann::json MakeSummary(const CompiledDeck& deck, const sim::RunResult& r) {
     integ["max_step_s"] = m.integrator.max_step;
     integ["initial_step_s"] = m.integrator.initial_step;
     integ["max_steps"] = m.integrator.max_steps;
+    if (m.integrator.method == sim::Method::kBdf) integ["max_order"] = m.integrator.max_order;
   }
   j["resolved_inputs"] = {
       {"deck", DeckToJson(deck.tree)},

@@ -48,6 +48,7 @@ void ParseIntegrator(const MapReader& top, sim::Model* model) {
     is.event_tolerance =
         ir.Quantity("event_tolerance", dim::kTime, is.event_tolerance, MapReader::Positive());
     is.max_steps = ir.Integer("max_steps", 50'000'000, 1, std::numeric_limits<int>::max());
+    is.max_order = ir.Integer("max_order", 5, 1, 5);
   }
   MapReader outr = top.Map("output");
   if (outr.valid()) {

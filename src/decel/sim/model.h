@@ -34,6 +34,10 @@ struct IntegratorSettings {
   double initial_step = 0.0;  ///< DOPRI5 first step [s]; 0 = automatic
   double min_step = 1e-12;    ///< a smaller DOPRI5 step is a failure ("step size collapsed")
   long max_steps = 50'000'000;
+  /// BDF's highest order, 1–5 (CVODE's maxord). Orders 3–5 are not A-stable: near a lightly
+  /// damped mode they can be held to small steps that order 2 need not take at loose
+  /// tolerances (docs/integrators.md "BDF").
+  int max_order = 5;
   double event_tolerance = 1e-9;  ///< event location tolerance [s]
 };
 

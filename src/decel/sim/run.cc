@@ -143,7 +143,7 @@ class Runner {
     if (s.method == Method::kRk4) {
       integ_ = std::make_unique<Rk4>(n_);
     } else if (s.method == Method::kBdf) {
-      integ_ = MakeCvode(n_, CvodeSettings{s.rtol, s.atol, AtolByState(m), 1000000, 5});
+      integ_ = MakeCvode(n_, CvodeSettings{s.rtol, s.atol, AtolByState(m), 1000000, s.max_order});
       if (!integ_) throw std::runtime_error("this build of Decel has no SUNDIALS CVODE (bdf)");
     } else if (s.method == Method::kDop853) {
       integ_ = std::make_unique<Dop853>(n_, Dop853Settings{s.rtol, s.atol, AtolByState(m)});
