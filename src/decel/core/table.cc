@@ -52,15 +52,56 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y)
         fmt::format("table: {} breakpoints but {} values", x_.size(), y_.size()));
   }
   CheckIncreasing(x_, "table");
+  BuildIndex();
+}
+
+void Table1D::BuildIndex() {
+  // Below this many breakpoints the binary search is as fast as the index (a few compares).
+  constexpr size_t kIndexedFrom = 32;
+  const size_t n = x_.size();
+  if (n < kIndexedFrom || n > (size_t{1} << 30)) return;
+  const size_t cells = 2 * n;
+  cells_per_unit_ = static_cast<double>(cells) / (x_.back() - x_.front());
+  if (!(cells_per_unit_ > 0.0 && cells_per_unit_ < 1e300)) {  // a range of subnormal width
+    cells_per_unit_ = 0.0;
+    return;
+  }
+  cell_start_.resize(cells + 1);
+  size_t i = 0;
+  for (size_t c = 0; c <= cells; ++c) {
+    const double edge = x_.front() + static_cast<double>(c) / cells_per_unit_;
+    while (i + 2 < n && x_[i + 1] <= edge) ++i;
+    cell_start_[c] = static_cast<uint32_t>(i);
+  }
 }
 
 size_t Table1D::Locate(double x, double* frac, bool* out_of_range) const {
-  return LocateOnAxis(x_, x, frac, out_of_range);
+  // Inside the range (not NaN) through the index; the edges, NaN and short tables as before.
+  if (cell_start_.empty() || !(x >= x_.front() && x <= x_.back())) {
+    return LocateOnAxis(x_, x, frac, out_of_range);
+  }
+  const size_t last = x_.size() - 2;  // the last segment
+  const auto cell =
+      std::min(static_cast<size_t>((x - x_.front()) * cells_per_unit_), cell_start_.size() - 1);
+  size_t i = cell_start_[cell];
+  // The cell's start is the segment of its lower edge; rounding of the cell number can put x
+  // just below it. Then forward to the last segment that begins at or before x (upper_bound's,
+  // clamped to `last`), by bisection if the cell holds many breakpoints.
+  while (i > 0 && x_[i] > x) --i;
+  for (int walked = 0; i < last && x_[i + 1] <= x; ++i) {
+    if (++walked == 8) {
+      const auto from = x_.begin() + static_cast<std::ptrdiff_t>(i + 1);
+      i = std::min(static_cast<size_t>(std::upper_bound(from, x_.end(), x) - x_.begin()) - 1, last);
+      break;
+    }
+  }
+  *frac = (x - x_[i]) / (x_[i + 1] - x_[i]);
+  return i;
 }
 
 size_t Table1D::Segment(double x) const {
   double f;
-  return LocateOnAxis(x_, x, &f, nullptr);
+  return Locate(x, &f, nullptr);
 }
 
 double Table1D::Evaluate(double x, bool* out_of_range) const {
@@ -69,7 +110,7 @@ double Table1D::Evaluate(double x, bool* out_of_range) const {
     return y_[0];
   }
   double f;
-  size_t i = LocateOnAxis(x_, x, &f, out_of_range);
+  size_t i = Locate(x, &f, out_of_range);
   return y_[i] + f * (y_[i + 1] - y_[i]);
 }
 

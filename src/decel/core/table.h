@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,15 @@ class Table1D {
 
  private:
   size_t Segment(double x) const;
+  void BuildIndex();
   std::vector<double> x_, y_;
+  // Search index of a long table (measured atmospheres and winds have thousands of rows): the
+  // range split into 2n equal cells, cell_start_[c] the last segment that begins at or before
+  // the cell's lower edge. A lookup starts there and walks to its segment, which is then the
+  // one the binary search finds, bit for bit (tests/core/table_test.cc). Empty for short
+  // tables, which are searched directly.
+  std::vector<uint32_t> cell_start_;
+  double cells_per_unit_ = 0.0;
 };
 
 /// A function on a rectilinear grid of up to kMaxDims axes, multilinear interpolation.
