@@ -22,6 +22,15 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 QUIET)
 
+# A statically linked `decel` (start-up, below; bench/README.md "decel run start-up and the
+# point-mass case"): decel_dep(VAR SHARED STATIC) sets VAR to a third-party dependency that is
+# STATIC (a target or archive, or nothing) for the target being linked when that target has the
+# property DECEL_STATIC_LINK, and SHARED for every other target and in an install.
+function(decel_dep var shared static)
+  set(${var} "$<BUILD_INTERFACE:$<IF:$<BOOL:$<TARGET_PROPERTY:DECEL_STATIC_LINK>>,${static},${shared}>>"
+      "$<INSTALL_INTERFACE:${shared}>" PARENT_SCOPE)
+endfunction()
+
 add_library(decel_warnings INTERFACE)
 target_compile_options(decel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
@@ -49,7 +58,8 @@ function(decel_layer name)
   add_library(decel::${name} ALIAS decel_${name})
 endfunction()
 
-decel_layer(core DEPS Eigen3::Eigen fmt::fmt)
+# fmt header-only: nothing of it to load at start-up, and no archive needed for a static link.
+decel_layer(core DEPS Eigen3::Eigen fmt::fmt-header-only)
 decel_layer(env DEPS decel_core)
 decel_layer(aero DEPS decel_env)
 decel_layer(dynamics DEPS decel_aero)
@@ -59,16 +69,35 @@ decel_layer(events DEPS decel_special)
 decel_layer(sim DEPS decel_events)
 find_package(SUNDIALS CONFIG QUIET COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
 if(SUNDIALS_FOUND AND TARGET SUNDIALS::cvode)
-  target_link_libraries(decel_sim PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
-    SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+  set(decel_sundials)
+  foreach(c cvode nvecserial sunlinsoldense sunmatrixdense)
+    if(TARGET SUNDIALS::${c}_static)
+      # The archive alone: Debian's sunlinsoldense_static target links sunmatrixdense_shared.
+      decel_dep(dep SUNDIALS::${c} $<TARGET_FILE:SUNDIALS::${c}_static>)
+    else()
+      set(dep SUNDIALS::${c})
+      set(DECEL_STATIC_CLI_MISSING "SUNDIALS::${c}_static")
+    endif()
+    list(APPEND decel_sundials ${dep})
+  endforeach()
+  target_link_libraries(decel_sim PUBLIC ${decel_sundials})
   target_compile_definitions(decel_sim PRIVATE DECEL_HAVE_SUNDIALS=1)
   message(STATUS "decel: SUNDIALS CVODE found: integrator method bdf available")
 endif()
 decel_layer(mc DEPS decel_sim)
 # The design-study optimiser (mc/optimizer.cc, docs/studies.md): NLopt (libnlopt-cxx-dev).
 find_package(NLopt REQUIRED CONFIG)
-target_link_libraries(decel_mc PRIVATE NLopt::nlopt)
-decel_layer(io DEPS decel_mc yaml-cpp nlohmann_json::nlohmann_json)
+# The static `decel` does not run studies (they run in decel-mc): no NLopt there.
+decel_dep(decel_nlopt NLopt::nlopt "")
+target_link_libraries(decel_mc PRIVATE ${decel_nlopt})
+find_library(DECEL_YAML_CPP_ARCHIVE libyaml-cpp.a)
+if(DECEL_YAML_CPP_ARCHIVE)
+  decel_dep(decel_yaml yaml-cpp ${DECEL_YAML_CPP_ARCHIVE})
+else()
+  set(decel_yaml yaml-cpp)
+  set(DECEL_STATIC_CLI_MISSING libyaml-cpp.a)
+endif()
+decel_layer(io DEPS decel_mc ${decel_yaml} nlohmann_json::nlohmann_json)
 target_compile_definitions(decel_io PRIVATE DECEL_VERSION_STRING="${PROJECT_VERSION}")
 # Decel inside another simulation (docs/coupling.md): the C++ coupling layer above io, and the C
 # API over it (decel/decel.h, the header-only C++ wrapper decel/decel.hpp), decel::decel_c.
@@ -94,7 +123,9 @@ if(DECEL_HDF5)
   find_package(HDF5 REQUIRED COMPONENTS C)
   # FindHDF5's imported target (include folders, definitions, libraries): an install's
   # package finds it again (cmake/decelConfig.cmake.in) instead of recording this machine's paths.
-  target_link_libraries(decel_io PUBLIC HDF5::HDF5)
+  # Not in the static `decel`, whose campaign histories are compiled without HDF5 (below).
+  decel_dep(decel_hdf5 HDF5::HDF5 "")
+  target_link_libraries(decel_io PUBLIC ${decel_hdf5})
   target_compile_definitions(decel_io PUBLIC DECEL_HAVE_HDF5=1)
 endif()
 find_package(MPI QUIET COMPONENTS CXX)
@@ -234,6 +265,34 @@ if(DECEL_MPI OR DECEL_HDF5)
   target_link_options(decel PRIVATE LINKER:--as-needed)
   add_dependencies(decel decel_mc_cli)
   install(TARGETS decel_mc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# With the campaign commands and the study in decel-mc, `decel` needs only libraries that
+# Debian also ships as archives (libstdc++, glibc, yaml-cpp, SUNDIALS; fmt is header-only), so
+# it is linked statically: no dynamic loader, no shared library to map, relocate and bind, about
+# half the start-up of the dynamically linked command (bench/README.md "decel run start-up and the
+# point-mass case"). Off under sanitizers (they need the shared runtime) or when an archive is
+# missing; -DDECEL_STATIC_CLI=OFF links it as before.
+set(decel_static_default OFF)
+if((DECEL_MPI OR DECEL_HDF5) AND NOT DECEL_STATIC_CLI_MISSING AND
+   NOT "${CMAKE_CXX_FLAGS} ${CMAKE_EXE_LINKER_FLAGS}" MATCHES "-fsanitize")
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+  check_cxx_source_compiles("#include <iostream>\nint main() { std::cout << 1; }"
+                            DECEL_STATIC_LINK_WORKS)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  set(decel_static_default ${DECEL_STATIC_LINK_WORKS})
+endif()
+option(DECEL_STATIC_CLI "Link the decel command statically (needs decel-mc: MPI or HDF5)"
+       ${decel_static_default})
+if(DECEL_STATIC_CLI)
+  if(NOT (DECEL_MPI OR DECEL_HDF5) OR DECEL_STATIC_CLI_MISSING)
+    message(FATAL_ERROR "DECEL_STATIC_CLI needs decel-mc (MPI or HDF5) and the archives "
+                        "(missing: ${DECEL_STATIC_CLI_MISSING})")
+  endif()
+  set_target_properties(decel PROPERTIES DECEL_STATIC_LINK ON)
+  target_link_options(decel PRIVATE -static)
+  message(STATUS "decel: the decel command is linked statically")
 endif()
 
 # Install into a prefix under the build folder, build a program against it with

@@ -264,9 +264,9 @@ int Run(const std::string& deck, std::string out_dir, bool quiet, const RunCheck
 }
 
 #ifdef DECEL_CLI_LEAN
-// This executable loads neither MPI nor HDF5 (start-up, CMakeLists.txt): the campaign commands
-// run in DECEL_MC_EXECUTABLE beside it, which replaces this process with the same arguments.
-// Returns only if that cannot start.
+// This executable loads neither MPI, HDF5 nor NLopt (start-up, CMakeLists.txt): the campaign
+// commands and the design study run in DECEL_MC_EXECUTABLE beside it, which replaces this
+// process with the same arguments. Returns only if that cannot start.
 int ExecCampaignCommand(char** argv) {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
@@ -284,7 +284,7 @@ int main(int argc, char** argv) {
 #ifdef DECEL_CLI_LEAN
   if (argc > 1) {
     const std::string_view command = argv[1];
-    if (command == "mc" || command == "merge" || command == "replay") {
+    if (command == "mc" || command == "merge" || command == "replay" || command == "study") {
       return ExecCampaignCommand(argv);
     }
   }
@@ -330,6 +330,8 @@ int main(int argc, char** argv) {
   if (*check) return Check(deck);
   if (const int rc = decel::app::RunMcCommands(mc); rc >= 0) return rc;
   if (*report.command) return decel::app::RunReportCommand(report);
+#ifndef DECEL_CLI_LEAN
   if (*study.command) return decel::app::RunStudyCommand(study);
+#endif
   return kExitBadInput;
 }

@@ -24,6 +24,8 @@ void AddStudyCommand(CLI::App& app, StudyCommand* c) {
   c->command->add_flag("-q,--quiet", c->quiet, "Print only the result");
 }
 
+#ifndef DECEL_CLI_LEAN
+// Not in the lean `decel` (main.cc: `study` runs in decel-mc), which so links without NLopt.
 int RunStudyCommand(const StudyCommand& c) {
   io::Study st;
   try {
@@ -67,5 +69,6 @@ int RunStudyCommand(const StudyCommand& c) {
             << fmt::format("  {:.2f} s wall; outputs: {}/study.csv, summary.json\n", el, o.out_dir);
   return r.optimum_status == "failed" ? 1 : 0;
 }
+#endif
 
 }  // namespace decel::app

@@ -10,27 +10,6 @@
 #include <stdexcept>
 
 namespace decel::mc {
-
-const char* ToString(Algorithm a) {
-  switch (a) {
-    case Algorithm::kCobyla:
-      return "cobyla";
-    case Algorithm::kBobyqa:
-      return "bobyqa";
-    case Algorithm::kDirectL:
-      return "direct_l";
-    case Algorithm::kCrs2:
-      return "crs2";
-    case Algorithm::kIsres:
-      return "isres";
-  }
-  return "cobyla";
-}
-
-bool IsGlobal(Algorithm a) {
-  return a == Algorithm::kDirectL || a == Algorithm::kCrs2 || a == Algorithm::kIsres;
-}
-
 namespace {
 
 nlopt_algorithm NloptAlgorithm(Algorithm a) {
