@@ -271,17 +271,19 @@ endif()
 # Debian also ships as archives (libstdc++, glibc, yaml-cpp, SUNDIALS; fmt is header-only), so
 # it is linked statically: no dynamic loader, no shared library to map, relocate and bind, about
 # half the start-up of the dynamically linked command (bench/README.md "decel run start-up and the
-# point-mass case"). Off under sanitizers (they need the shared runtime) or when an archive is
-# missing; -DDECEL_STATIC_CLI=OFF links it as before.
+# point-mass case"). A static PIE: its unwinder finds frames through PT_GNU_EH_FRAME's sorted
+# table, where a non-PIE static program registers its .eh_frame and sorts every FDE at the first
+# exception thrown (≈ 2 ms here; `decel --version` throws one). Off under sanitizers (they need
+# the shared runtime) or when an archive is missing; -DDECEL_STATIC_CLI=OFF links it as before.
 set(decel_static_default OFF)
 if((DECEL_MPI OR DECEL_HDF5) AND NOT DECEL_STATIC_CLI_MISSING AND
    NOT "${CMAKE_CXX_FLAGS} ${CMAKE_EXE_LINKER_FLAGS}" MATCHES "-fsanitize")
   include(CheckCXXSourceCompiles)
-  set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -static-pie)
   check_cxx_source_compiles("#include <iostream>\nint main() { std::cout << 1; }"
-                            DECEL_STATIC_LINK_WORKS)
+                            DECEL_STATIC_PIE_LINK_WORKS)
   unset(CMAKE_REQUIRED_LINK_OPTIONS)
-  set(decel_static_default ${DECEL_STATIC_LINK_WORKS})
+  set(decel_static_default ${DECEL_STATIC_PIE_LINK_WORKS})
 endif()
 option(DECEL_STATIC_CLI "Link the decel command statically (needs decel-mc: MPI or HDF5)"
        ${decel_static_default})
@@ -291,7 +293,7 @@ if(DECEL_STATIC_CLI)
                         "(missing: ${DECEL_STATIC_CLI_MISSING})")
   endif()
   set_target_properties(decel PROPERTIES DECEL_STATIC_LINK ON)
-  target_link_options(decel PRIVATE -static)
+  target_link_options(decel PRIVATE -static-pie)
   message(STATUS "decel: the decel command is linked statically")
 endif()
 
