@@ -245,7 +245,8 @@ endif()
 # and relocation cost ≈ 15 ms a process. Only the campaign commands use them, so with either
 # library they are built into `decel-mc` (the same sources and definitions as `decel`, plus MPI),
 # and `decel` is linked without them (its campaign histories compiled without HDF5, libhdf5
-# dropped by --as-needed) and re-executes `decel-mc` beside it for mc, merge and replay.
+# dropped by --as-needed) and re-executes `decel-mc` beside it for mc, merge and replay, and for
+# study (NLopt, main.cc: DECEL_CLI_LEAN).
 if(DECEL_MPI OR DECEL_HDF5)
   get_target_property(decel_cli_sources decel SOURCES)
   get_target_property(decel_cli_definitions decel COMPILE_DEFINITIONS)
