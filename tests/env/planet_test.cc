@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -139,6 +142,129 @@ TEST(Planet, Wgs84InteriorAndCentre) {
   const Geodetic c = earth.FixedToGeodetic(Vec3::Zero());
   EXPECT_NEAR(c.altitude, -b, 1e-8);
   EXPECT_NEAR(std::abs(c.latitude), kPi / 2, 1e-15);
+}
+
+// Independent reference for the inverse, in extended precision: the foot point (a cos β, b sin β)
+// of the meridian ellipse nearest to (R, |Z|), by a scan of β ∈ [0, π/2] and Newton's method on
+// the normal condition (p − s(β))·s'(β) = 0; then tan φ = (a/b) tan β and h the signed
+// distance along the normal. No shared code with Planet::FixedToGeodetic.
+struct GeodeticLd {
+  long double latitude, altitude;
+};
+GeodeticLd InverseLd(double a, double f, const Vec3& p) {
+  const long double al = a, bl = al * (1.0L - static_cast<long double>(f));
+  const long double R =
+      sqrtl(static_cast<long double>(p.x()) * p.x() + static_cast<long double>(p.y()) * p.y());
+  const long double Z = fabsl(static_cast<long double>(p.z()));
+  const auto dist2 = [&](long double t) {
+    const long double dr = R - al * cosl(t), dz = Z - bl * sinl(t);
+    return dr * dr + dz * dz;
+  };
+  const long double half_pi = std::numbers::pi_v<long double> / 2;
+  long double beta = 0.0L, best = dist2(0.0L);
+  const int n = 128;
+  for (int i = 1; i <= n; ++i) {
+    const long double t = half_pi * i / n;
+    if (dist2(t) < best) best = dist2(t), beta = t;
+  }
+  for (int it = 0; it < 60; ++it) {
+    const long double sb = sinl(beta), cb = cosl(beta);
+    // g(β) = (a² − b²) sin β cos β − aR sin β + bZ cos β, g'(β) below.
+    const long double g = (al * al - bl * bl) * sb * cb - al * R * sb + bl * Z * cb;
+    const long double dg = (al * al - bl * bl) * (cb * cb - sb * sb) - al * R * cb - bl * Z * sb;
+    const long double next = std::clamp(beta - g / dg, 0.0L, half_pi);
+    if (next == beta) break;
+    beta = next;
+  }
+  const long double sb = sinl(beta), cb = cosl(beta);
+  const long double phi = atan2l(al * sb, bl * cb);
+  const long double h = (R - al * cb) * cosl(phi) + (Z - bl * sb) * sinl(phi);
+  return {p.z() < 0.0 ? -phi : phi, h};
+}
+
+// The inverse against InverseLd over the whole space: random directions at radii from the
+// centre to 100 a, the surface band −5 km … 120 km, the poles, the equatorial plane and points
+// 1 mm off them, on WGS-84, Mars, the largest flattening of the iterated branch (1/150) and
+// flatter ellipsoids (closed form only). Bounds: latitude 1e-14 rad; height 1e-11 m plus one
+// ulp of |h| (the double result's own rounding).
+TEST(Planet, InverseMatchesExtendedPrecisionFootPointEverywhere) {
+  if (std::numeric_limits<long double>::digits < 64) GTEST_SKIP() << "no extended precision";
+  std::mt19937_64 rng(20261221);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const double f : {1.0 / 298.257223563, 1.0 / 169.8, 1.0 / 150.0, 1.0 / 140.0, 0.1}) {
+    Planet pl = EarthWgs84();
+    pl.flattening = f;
+    const double a = pl.equatorial_radius, b = a * (1.0 - f);
+    std::vector<Vec3> pts;
+    const auto add = [&](double R, double Z, double lon) {
+      pts.emplace_back(R * std::cos(lon), R * std::sin(lon), Z);
+    };
+    for (const double r :
+         {0.01, 0.1, 0.3, 0.5, 0.59, 0.6, 0.61, 0.7, 0.9, 0.99, 1.5, 3.0, 10.0, 100.0}) {
+      for (int k = 0; k < 400; ++k) {
+        const double th = (u(rng) - 0.5) * kPi, lon = (u(rng) - 0.5) * 2 * kPi;
+        const double rr = r * a * (1.0 + 0.01 * (u(rng) - 0.5));
+        add(rr * std::cos(th), rr * std::sin(th), lon);
+      }
+    }
+    for (int k = 0; k < 4000; ++k) {  // −5 km … 120 km above the surface
+      const Geodetic g{(u(rng) - 0.5) * kPi, (u(rng) - 0.5) * 2 * kPi, -5e3 + 125e3 * u(rng)};
+      pts.push_back(pl.GeodeticToFixed(g));
+    }
+    for (const double h : {-3e6, -1e3, -1.0, 0.0, 1e-3, 1.0, 2e4, 1.2e5, 1e7}) {
+      add(0.0, b + h, 0.0);  // poles
+      add(0.0, -(b + h), 0.0);
+      add(a + h, 0.0, 0.3);   // equator
+      add(a + h, 1e-3, 1.0);  // 1 mm off the equatorial plane
+      add(a + h, -1e-3, 2.0);
+      add(1e-3, b + h, 0.0);  // 1 mm off the axis
+      add(1e-3, -(b + h), 0.0);
+    }
+    double worst_lat = 0.0, worst_h = 0.0, worst_band = 0.0;
+    for (const Vec3& p : pts) {
+      const Geodetic g = pl.FixedToGeodetic(p);
+      const GeodeticLd ref = InverseLd(a, f, p);
+      const double dlat = static_cast<double>(fabsl(g.latitude - ref.latitude));
+      const double dh = static_cast<double>(fabsl(g.altitude - ref.altitude));
+      const double ah = std::abs(g.altitude);
+      const double tol_h = 1e-11 + (std::nextafter(ah, 2 * ah + 1) - ah);
+      EXPECT_LE(dlat, 1e-14) << "f " << f << " p " << p.transpose();
+      EXPECT_LE(dh, tol_h) << "f " << f << " p " << p.transpose() << " h " << g.altitude;
+      worst_lat = std::max(worst_lat, dlat);
+      worst_h = std::max(worst_h, dh / tol_h);
+      if (ah <= 1.2e5) worst_band = std::max(worst_band, dh);
+    }
+    std::printf(
+        "f = %.6g: %zu points, worst |dlat| %.2e rad, |dh|/tol %.2f, |dh| %.1e m at |h| <= 120 "
+        "km\n",
+        f, pts.size(), worst_lat, worst_h, worst_band);
+  }
+}
+
+// One inversion gives the height and the frame: FixedToGeodeticAndNed is FixedToGeodetic and
+// NedToFixedAt bit for bit (NaN angles without `angles`), and the frame is NedToFixed at the
+// returned angles to round-off.
+TEST(Planet, GeodeticAndNedFromOneInversion) {
+  const Planet earth = EarthWgs84();
+  const double a = earth.equatorial_radius;
+  const std::vector<Vec3> pts = {Vec3(a + 9144.0, 0.0, 0.0), Vec3(4e6, 3e6, 3.5e6),
+                                 Vec3(-1e6, -2e6, -5.9e6),   Vec3(0.0, 0.0, 6.4e6),
+                                 Vec3(0.0, 0.0, -6.3e6),     Vec3(1e3, 2e3, 5e2),
+                                 Vec3(3e6, -4e6, 1e-3),      Vec3(2e7, 1e7, 3e7)};
+  for (const Vec3& p : pts) {
+    const Geodetic g = earth.FixedToGeodetic(p);
+    Mat3 R_FN, R_FN2;
+    const Geodetic g2 = earth.FixedToGeodeticAndNed(p, &R_FN);
+    const Geodetic g3 = earth.FixedToGeodeticAndNed(p, &R_FN2, false);
+    EXPECT_EQ(g2.latitude, g.latitude);
+    EXPECT_EQ(g2.longitude, g.longitude);
+    EXPECT_EQ(g2.altitude, g.altitude);
+    EXPECT_EQ(g3.altitude, g.altitude);
+    EXPECT_TRUE(std::isnan(g3.latitude) && std::isnan(g3.longitude));
+    EXPECT_EQ(R_FN, R_FN2);
+    EXPECT_EQ(R_FN, earth.NedToFixedAt(p, g));
+    EXPECT_LE((R_FN - earth.NedToFixed(g.latitude, g.longitude)).norm(), 1e-15) << p.transpose();
+  }
 }
 
 TEST(Planet, NedFrameIsOrthonormalRightHandedAndNormal) {

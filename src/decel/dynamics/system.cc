@@ -140,7 +140,7 @@ StateKind System::state_kind(size_t j) const {
 
 void System::CompleteSample(size_t i, double t, BodySample* s) const {
   const env::Planet& planet = env_.planet;
-  if (planet.shape == env::PlanetShape::kSphere) s->geodetic = planet.FixedToGeodetic(s->p_F);
+  if (planet.shape != env::PlanetShape::kFlat) s->geodetic = planet.FixedToGeodetic(s->p_F);
   if (bodies_[i].kind != BodyKind::kRigid6Dof) return;
   const Mat3 R_IN =
       planet.shape == env::PlanetShape::kFlat
@@ -188,8 +188,13 @@ void System::SampleWith(size_t i, double t, const Mat3& R_IF, const double* x,
   const bool flat = planet.shape == env::PlanetShape::kFlat;
   const Vec3 omega_I = planet.AngularVelocity();
   s->p_F = flat ? s->p_I : Vec3(R_IF.transpose() * s->p_I);
-  if (with_euler || planet.shape != env::PlanetShape::kSphere ||
-      (s->p_F.x() == 0.0 && s->p_F.y() == 0.0)) {
+  const bool ellipsoid = planet.shape == env::PlanetShape::kEllipsoid;
+  Mat3 R_FN;
+  if (ellipsoid) {
+    // One inversion gives the height and the NED frame; the angles only for the outputs.
+    s->geodetic = planet.FixedToGeodeticAndNed(s->p_F, &R_FN, with_euler);
+  } else if (with_euler || planet.shape != env::PlanetShape::kSphere ||
+             (s->p_F.x() == 0.0 && s->p_F.y() == 0.0)) {
     s->geodetic = planet.FixedToGeodetic(s->p_F);
   } else {
     // Nothing but the outputs reads the latitude and longitude on a sphere (the NED frame
@@ -198,7 +203,9 @@ void System::SampleWith(size_t i, double t, const Mat3& R_IF, const double* x,
     s->geodetic.latitude = s->geodetic.longitude = nan;
     s->geodetic.altitude = planet.SphereAltitude(s->p_F);
   }
-  const Mat3 R_IN = flat ? Mat3::Identity() : Mat3(R_IF * planet.NedToFixedAt(s->p_F, s->geodetic));
+  const Mat3 R_IN = flat        ? Mat3::Identity()
+                    : ellipsoid ? Mat3(R_IF * R_FN)
+                                : Mat3(R_IF * planet.NedToFixedAt(s->p_F, s->geodetic));
 
   // Planet-relative velocity: v_F = v_I − ω × p_I (in I components), then NED.
   const Vec3 v_rel_I = flat ? s->v_I : Vec3(s->v_I - omega_I.cross(s->p_I));

@@ -102,14 +102,14 @@ class System {
                      size_t k, double* J) const;
 
   /// Evaluates body `i` at (t, x) in full (environment, aerodynamics, derived outputs).
-  /// `with_euler = false` skips the Euler angles (`out->euler` is NaN) and, on a spherical
-  /// planet, the latitude and longitude (NaN; the height is computed), which no force,
+  /// `with_euler = false` skips the Euler angles (`out->euler` is NaN) and, on a sphere or
+  /// an ellipsoid, the latitude and longitude (NaN; the height is computed), which no force,
   /// trigger or load needs: the derivative, the triggers and the load tracking take that path.
   void Sample(size_t i, double t, const double* x, const DiscreteState& d, BodySample* out,
               bool with_euler = true) const;
   /// Completes a sample that Sample(..., with_euler = false) (or the derivative, into d's
-  /// workspace) made of body i at time t: fills the Euler angles and, on a spherical planet, the
-  /// latitude and longitude, so that *s is bit for bit what Sample(..., with_euler = true) gives.
+  /// workspace) made of body i at time t: fills the Euler angles and, on a sphere or an
+  /// ellipsoid, the latitude and longitude, so that *s is bit for bit what Sample(..., with_euler = true) gives.
   void CompleteSample(size_t i, double t, BodySample* s) const;
   /// The kinematics of body i straight from its states (what Sample puts in the same fields).
   Motion MotionOf(size_t i, const double* x) const;

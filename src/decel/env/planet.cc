@@ -68,6 +68,95 @@ void VermeilleInverse(T R, T Z, T a, T f, T* sphi, T* cphi, T* h) {
   }
 }
 
+// Largest flattening and smallest |p|/a for which two Bowring iterations reach the latitude to
+// a few 1e-16 rad (measured against VermeilleInverse in extended precision: ≤ 2e-15 rad at
+// f = 1/150 and |p| = 0.6a, ≤ 3e-16 rad on WGS-84 for |p| ≥ 0.6a; tests/env/planet_test.cc
+// asserts 1e-14 rad over the whole region). Deeper points and flatter ellipsoids take the
+// closed form.
+constexpr double kBowringMaxFlattening = 1.0 / 150.0;
+constexpr double kBowringMinRadius = 0.6;  // × a
+
+// sin φ, cos φ (geodetic) and height of the planet-fixed point (X, Y, Z) on the ellipsoid
+// (a, f), f > 0; R = √(X² + Y²) is returned too (> 0 off the axis).
+//
+// Away from the centre (|p| ≥ 0.6a, f ≤ 1/150): the iteration of B. R. Bowring (1976),
+// "Transformation from spatial to geographical coordinates", Survey Review 23(181):323–327, on
+// the parametric latitude β (tan β = (1 − f) tan φ), started from tan β₀ = aZ/(bR):
+//   tan φ = (Z + e'² b sin³β)/(R − e² a cos³β),   e'² = e²/(1 − e²), b = a(1 − f),
+// twice, in double, without trigonometric calls (sin β, cos β by normalising (aZ, bR), then
+// ((1 − f)·num, den)). The height is the distance along the normal of the point from the
+// surface point with that normal,
+//   h = R cos φ + Z sin φ − √(a² cos²φ + b² sin²φ),
+// stationary in φ at the solution (a latitude error δ changes it by O(h δ², a e² δ²)), evaluated
+// in GeoReal: its terms are |p|-sized and cancel, so in double it would lose about an ulp of
+// |p| (≈ 1 nm at the surface). (cos φ, sin φ) as rounded to double are not quite a unit
+// vector; the expression is homogeneous of degree 1 in them and is divided by their norm.
+// Elsewhere: VermeilleInverse in GeoReal.
+double EllipsoidInverse(double X, double Y, double Z, double a, double f, double* sphi,
+                        double* cphi, double* h) {
+  const double R = std::sqrt(X * X + Y * Y);
+  const double e2 = f * (2.0 - f);
+  // Exact special cases: on the rotation axis, and in the equatorial plane outside the evolute.
+  // The heights are differences of |p|-sized numbers, taken in GeoReal.
+  using T = GeoReal;
+  if (R == 0.0) {
+    *sphi = Z < 0.0 ? -1.0 : 1.0;
+    *cphi = 0.0;
+    *h = static_cast<double>(T(std::abs(Z)) - (T(a) - T(a) * T(f)));
+    return R;
+  }
+  if (Z == 0.0 && R >= a * e2) {
+    *sphi = 0.0;
+    *cphi = 1.0;
+    *h = static_cast<double>(std::sqrt(T(X) * T(X) + T(Y) * T(Y)) - T(a));
+    return R;
+  }
+  const double az = std::abs(Z);
+  if (f <= kBowringMaxFlattening &&
+      R * R + Z * Z >= (kBowringMinRadius * a) * (kBowringMinRadius * a)) {
+    const double b = a * (1.0 - f);
+    const double ep2b = e2 / (1.0 - e2) * b, e2a = e2 * a;
+    double sb = a * az, cb = b * R;  // ∝ (sin β, cos β)
+    double num = 0.0, den = 0.0;     // ∝ (sin φ, cos φ)
+    for (int i = 0; i < 2; ++i) {
+      const double il = 1.0 / std::sqrt(sb * sb + cb * cb);
+      const double s = sb * il, c = cb * il;
+      num = az + ep2b * (s * s * s);
+      den = R - e2a * (c * c * c);
+      sb = (1.0 - f) * num;
+      cb = den;
+    }
+    const double il = 1.0 / std::sqrt(num * num + den * den);
+    const double s = num * il, c = den * il;
+    *sphi = Z < 0.0 ? -s : s;
+    *cphi = c;
+    const T Xl = X, Yl = Y, al = a, fl = f;
+    const T b2 = al * al * (T(1) - fl * (T(2) - fl));
+    const T sl = s, cl = c;
+    const T w = std::sqrt(al * al * (cl * cl) + b2 * (sl * sl));
+    const T hl =
+        (std::sqrt(Xl * Xl + Yl * Yl) * cl + T(az) * sl - w) / std::sqrt(cl * cl + sl * sl);
+    *h = static_cast<double>(hl);
+    return R;
+  }
+  GeoReal sl = 0, cl = 1, hl = 0;
+  const GeoReal Rl = std::hypot(static_cast<GeoReal>(X), static_cast<GeoReal>(Y));
+  VermeilleInverse<GeoReal>(Rl, Z, a, f, &sl, &cl, &hl);
+  *sphi = static_cast<double>(sl);
+  *cphi = static_cast<double>(cl);
+  *h = static_cast<double>(hl);
+  return R;
+}
+
+// R_FN from the sines and cosines of the latitude and longitude (columns north, east, down).
+Mat3 NedFrame(double sphi, double cphi, double slam, double clam) {
+  Mat3 M;
+  M << -sphi * clam, -slam, -cphi * clam,  //
+      -sphi * slam, clam, -cphi * slam,    //
+      cphi, 0.0, -sphi;
+  return M;
+}
+
 }  // namespace
 
 // Geodetic to planet-fixed: prime-vertical radius N = a/√(1 − e²sin²φ) (e.g. NIMA TR8350.2,
@@ -110,25 +199,32 @@ Geodetic Planet::FixedToGeodetic(const Vec3& p_F) const {
     out.altitude = SphereAltitude(p_F);
     return out;
   }
-  const double R = std::hypot(X, Y);
+  double sphi = 0.0, cphi = 1.0;
+  const double R = EllipsoidInverse(X, Y, Z, a, f, &sphi, &cphi, &out.altitude);
   out.longitude = R != 0.0 ? std::atan2(Y, X) : 0.0;
-  // Exact special cases: on the rotation axis, and in the equatorial plane outside the evolute.
-  const double b = a * (1.0 - f);
-  if (R == 0.0) {
-    out.latitude = Z < 0.0 ? -std::numbers::pi / 2 : std::numbers::pi / 2;
-    out.altitude = std::abs(Z) - b;
-    return out;
+  out.latitude = std::atan2(sphi, cphi);
+  return out;
+}
+
+Geodetic Planet::FixedToGeodeticAndNed(const Vec3& p_F, Mat3* R_FN, bool angles) const {
+  if (shape != PlanetShape::kEllipsoid || flattening == 0.0) {
+    Geodetic g = FixedToGeodetic(p_F);
+    *R_FN = NedToFixedAt(p_F, g);
+    return g;
   }
-  if (Z == 0.0 && R >= a * f * (2.0 - f)) {
-    out.latitude = 0.0;
-    out.altitude = R - a;
-    return out;
+  Geodetic out;
+  const double X = p_F.x(), Y = p_F.y(), Z = p_F.z();
+  double sphi = 0.0, cphi = 1.0;
+  const double R =
+      EllipsoidInverse(X, Y, Z, equatorial_radius, flattening, &sphi, &cphi, &out.altitude);
+  const double slam = R != 0.0 ? Y / R : 0.0, clam = R != 0.0 ? X / R : 1.0;
+  *R_FN = NedFrame(sphi, cphi, slam, clam);
+  if (angles) {
+    out.longitude = R != 0.0 ? std::atan2(Y, X) : 0.0;
+    out.latitude = std::atan2(sphi, cphi);
+  } else {
+    out.latitude = out.longitude = std::numeric_limits<double>::quiet_NaN();
   }
-  GeoReal sphi = 0, cphi = 1, h = 0;
-  const GeoReal Rl = std::hypot(static_cast<GeoReal>(X), static_cast<GeoReal>(Y));
-  VermeilleInverse<GeoReal>(Rl, Z, a, f, &sphi, &cphi, &h);
-  out.latitude = static_cast<double>(std::atan2(sphi, cphi));
-  out.altitude = static_cast<double>(h);
   return out;
 }
 
@@ -159,6 +255,11 @@ Mat3 Planet::NedToFixedAt(const Vec3& p_F, const Geodetic& g) const {
           cphi, 0.0, -sphi;
       return M;
     }
+  }
+  if (shape == PlanetShape::kEllipsoid && flattening != 0.0) {
+    Mat3 M;
+    FixedToGeodeticAndNed(p_F, &M, false);
+    return M;
   }
   return NedToFixed(g.latitude, g.longitude);
 }

@@ -40,6 +40,10 @@ struct Planet {
   Vec3 GeodeticToFixed(const Geodetic& g) const;
   /// Geodetic coordinates of a planet-fixed position (exact to < 1e-9 m on the ellipsoid).
   Geodetic FixedToGeodetic(const Vec3& p_F) const;
+  /// FixedToGeodetic(p_F) and R_FN there (NedToFixedAt(p_F, FixedToGeodetic(p_F))), bit for
+  /// bit, from one inversion. `angles = false` leaves the latitude and longitude NaN (two atan2
+  /// calls fewer; the height and R_FN are the same): what the derivative needs.
+  Geodetic FixedToGeodeticAndNed(const Vec3& p_F, Mat3* R_FN, bool angles = true) const;
   /// On a sphere, the height |p_F| − radius: FixedToGeodetic(p_F).altitude without the
   /// latitude and longitude (two atan2 calls), bit for bit.
   double SphereAltitude(const Vec3& p_F) const {
@@ -48,8 +52,9 @@ struct Planet {
   /// R_FN: maps local NED components at (lat, lon) to planet-fixed components.
   Mat3 NedToFixed(double latitude, double longitude) const;
   /// The same R_FN at the planet-fixed point p_F whose geodetic coordinates are `g`
-  /// (= FixedToGeodetic(p_F)). On a sphere the sines and cosines are ratios of p_F's
-  /// components (geodetic = geocentric), without trigonometric calls.
+  /// (= FixedToGeodetic(p_F)), without trigonometric calls: the sines and cosines of the
+  /// longitude are ratios of p_F's components, those of the latitude too on a sphere
+  /// (geodetic = geocentric) and, on an ellipsoid, those the inversion of p_F gives.
   Mat3 NedToFixedAt(const Vec3& p_F, const Geodetic& g) const;
   /// R_IF at time t [s]: maps planet-fixed components to inertial ones.
   Mat3 FixedToInertial(double t) const;
