@@ -101,24 +101,27 @@ GridTable::GridTable(std::vector<std::vector<double>> axes, std::vector<double> 
   }
 }
 
-double GridTable::Evaluate(const double* x, bool* out_of_range) const {
-  const size_t nd = axes_.size();
+// The interpolation with the number of axes ND a compile-time constant: the loops unroll and
+// the index and weight arrays stay in registers. The operations and their order are those of the
+// general loop, so the result is the same bit for bit whatever ND.
+template <size_t ND>
+double GridTable::EvaluateDims(const double* x, bool* out_of_range) const {
   std::array<size_t, kMaxDims> idx{};
   std::array<double, kMaxDims> frac{};
   std::array<size_t, kMaxDims> step{};
-  for (size_t d = 0; d < nd; ++d) {
+  for (size_t d = 0; d < ND; ++d) {
     idx[d] = LocateOnAxis(axes_[d], x[d], &frac[d], out_of_range);
     step[d] = axes_[d].size() > 1 ? stride_[d] : 0;
   }
   size_t base = 0;
-  for (size_t d = 0; d < nd; ++d) base += idx[d] * stride_[d];
-  // Sum over the 2^nd corners of the cell.
+  for (size_t d = 0; d < ND; ++d) base += idx[d] * stride_[d];
+  // Sum over the 2^ND corners of the cell.
   double sum = 0.0;
-  const size_t corners = size_t{1} << nd;
+  constexpr size_t corners = size_t{1} << ND;
   for (size_t c = 0; c < corners; ++c) {
     double w = 1.0;
     size_t off = base;
-    for (size_t d = 0; d < nd; ++d) {
+    for (size_t d = 0; d < ND; ++d) {
       if (c & (size_t{1} << d)) {
         w *= frac[d];
         off += step[d];
@@ -129,6 +132,20 @@ double GridTable::Evaluate(const double* x, bool* out_of_range) const {
     if (w != 0.0) sum += w * values_[off];
   }
   return sum;
+}
+
+double GridTable::Evaluate(const double* x, bool* out_of_range) const {
+  static_assert(kMaxDims == 4);
+  switch (axes_.size()) {
+    case 1:
+      return EvaluateDims<1>(x, out_of_range);
+    case 2:
+      return EvaluateDims<2>(x, out_of_range);
+    case 3:
+      return EvaluateDims<3>(x, out_of_range);
+    default:
+      return EvaluateDims<4>(x, out_of_range);
+  }
 }
 
 }  // namespace decel

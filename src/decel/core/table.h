@@ -58,6 +58,9 @@ class GridTable {
   const std::vector<double>& values() const { return values_; }
 
  private:
+  template <size_t ND>
+  double EvaluateDims(const double* x, bool* out_of_range) const;
+
   std::vector<std::vector<double>> axes_;
   std::vector<double> values_;
   std::array<size_t, kMaxDims> stride_{};
