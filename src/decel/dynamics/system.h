@@ -109,7 +109,8 @@ class System {
               bool with_euler = true) const;
   /// Completes a sample that Sample(..., with_euler = false) (or the derivative, into d's
   /// workspace) made of body i at time t: fills the Euler angles and, on a sphere or an
-  /// ellipsoid, the latitude and longitude, so that *s is bit for bit what Sample(..., with_euler = true) gives.
+  /// ellipsoid, the latitude and longitude, so that *s is bit for bit what
+  /// Sample(..., with_euler = true) gives.
   void CompleteSample(size_t i, double t, BodySample* s) const;
   /// The kinematics of body i straight from its states (what Sample puts in the same fields).
   Motion MotionOf(size_t i, const double* x) const;

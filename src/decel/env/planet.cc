@@ -69,10 +69,10 @@ void VermeilleInverse(T R, T Z, T a, T f, T* sphi, T* cphi, T* h) {
 }
 
 // Largest flattening and smallest |p|/a for which two Bowring iterations reach the latitude to
-// a few 1e-16 rad (measured against VermeilleInverse in extended precision: ≤ 2e-15 rad at
-// f = 1/150 and |p| = 0.6a, ≤ 3e-16 rad on WGS-84 for |p| ≥ 0.6a; tests/env/planet_test.cc
-// asserts 1e-14 rad over the whole region). Deeper points and flatter ellipsoids take the
-// closed form.
+// a few 1e-16 rad (measured against an extended-precision foot point: ≤ 2e-15 rad at
+// f = 1/150 and |p| = 0.6a, ≤ 3e-16 rad on WGS-84 for |p| ≥ 0.6a; one iteration leaves
+// 5e-13 rad at the surface; tests/env/planet_test.cc asserts 1e-14 rad everywhere). Deeper
+// points and flatter ellipsoids take the closed form.
 constexpr double kBowringMaxFlattening = 1.0 / 150.0;
 constexpr double kBowringMinRadius = 0.6;  // × a
 
