@@ -250,8 +250,9 @@ Recorder::Recorder(const Model& model) : model_(model) {
 const std::vector<double>& Recorder::Fill(double t, const double* x,
                                           const dynamics::DiscreteState& d) {
   row_[0] = t;
-  // The derivative samples every active body (without its Euler angles, and on a sphere its
-  // latitude and longitude); the row completes that sample instead of sampling again.
+  // The derivative samples every active body (without its Euler angles, and on a sphere or an
+  // ellipsoid its latitude and longitude); the row completes that sample instead of sampling
+  // again.
   model_.system.Derivatives(t, x, d, xdot_.data());
   dynamics::BodySample& s = sample_;
   double* o = row_.data() + 1;
