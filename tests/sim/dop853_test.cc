@@ -163,21 +163,12 @@ TEST(Dop853, MeetsToleranceOverManyPeriodsInFewerStepsThanDopri5) {
   }
 }
 
-// A point mass in vacuum over a flat planet (as tests/sim/events_test.cc): the ground impact
-// at the closed-form time, in the history as its last row.
+// A point mass in vacuum over a flat planet (test_support::VacuumDropDeck, as
+// tests/sim/events_test.cc): the ground impact at the closed-form time, in the history as its
+// last row.
 TEST(Dop853, GroundImpactLocatedAtTheAnalyticTime) {
-  const std::string deck = R"yaml(
-planet: {shape: flat, gravity: {model: constant, g: 9.80665 m/s^2}}
-atmosphere: {model: exponential, surface_density: 1e-30 kg/m^3, scale_height: 7000 m}
-bodies:
-  - name: ball
-    type: point_mass
-    mass: 2 kg
-    initial: {altitude: 1000 m, velocity_ned: [3 m/s, 0 m/s, -20 m/s]}
-integrator: {method: dop853, rtol: 1e-12, atol: 1e-9, max_step: 100 s}
-output: {interval: 0.25 s}
-end_time: 100 s
-)yaml";
+  const std::string deck =
+      test_support::VacuumDropDeck("{method: dop853, rtol: 1e-12, atol: 1e-9, max_step: 100 s}");
   const double g = 9.80665;
   const double t_impact = (20.0 + std::sqrt(400.0 + 2.0 * g * 1000.0)) / g;
   const auto o = test_support::RunDeckText(deck);

@@ -11,21 +11,9 @@
 namespace decel {
 namespace {
 
-// A point mass in vacuum over a flat planet with g = 9.80665 m/s^2 (no air: density ~0).
+// A point mass in vacuum over a flat planet (test_support::VacuumDropDeck).
 std::string VacuumDrop(const std::string& integrator, const std::string& extra = "") {
-  return R"yaml(
-planet: {shape: flat, gravity: {model: constant, g: 9.80665 m/s^2}}
-atmosphere: {model: exponential, surface_density: 1e-30 kg/m^3, scale_height: 7000 m}
-bodies:
-  - name: ball
-    type: point_mass
-    mass: 2 kg
-    initial: {altitude: 1000 m, velocity_ned: [3 m/s, 0 m/s, -20 m/s]}
-integrator: )yaml" +
-         integrator + R"yaml(
-output: {interval: 0.25 s}
-end_time: 100 s
-)yaml" + extra;
+  return test_support::VacuumDropDeck(integrator, extra);
 }
 
 using Out = decel::test_support::DeckRun;

@@ -20,6 +20,26 @@ struct DeckRun {
   sim::MemoryHistory h;
 };
 
+/// A point mass (2 kg) in vacuum over a flat planet with g = 9.80665 m/s² (air of density
+/// 1e-30 kg/m³), from 1000 m at 3 m/s north and 20 m/s up, with the given `integrator:` value,
+/// rows every 0.25 s, to 100 s; `extra` is appended to the deck (events, say). Its ground
+/// impact is at t = (20 + √(400 + 2g·1000))/g.
+inline std::string VacuumDropDeck(const std::string& integrator, const std::string& extra = "") {
+  return R"yaml(
+planet: {shape: flat, gravity: {model: constant, g: 9.80665 m/s^2}}
+atmosphere: {model: exponential, surface_density: 1e-30 kg/m^3, scale_height: 7000 m}
+bodies:
+  - name: ball
+    type: point_mass
+    mass: 2 kg
+    initial: {altitude: 1000 m, velocity_ned: [3 m/s, 0 m/s, -20 m/s]}
+integrator: )yaml" +
+         integrator + R"yaml(
+output: {interval: 0.25 s}
+end_time: 100 s
+)yaml" + extra;
+}
+
 /// A number for a deck written in a test: every digit of the double (%.17g reads back exact).
 inline std::string DeckNumber(double v) {
   char b[64];

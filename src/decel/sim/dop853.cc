@@ -211,9 +211,7 @@ StepOutcome Dop853::Step(const Rhs& f, double t, const double* x, const double* 
     last_rejected_ = true;
     return out;
   }
-  const double fac = err == 0.0
-                         ? s_.fac_max
-                         : std::clamp(s_.safety * std::pow(err, -0.125), s_.fac_min, s_.fac_max);
+  const double fac = ErrorStepFactor(err, -0.125, s_.safety, s_.fac_min, s_.fac_max);
   out.accepted = err <= 1.0 || force_accept;
   if (!out.accepted) {
     out.h_next = h * std::min(1.0, fac);

@@ -127,8 +127,7 @@ StepOutcome Dopri5::Step(const Rhs& f, double t, const double* x, const double* 
     out.h_next = h * s_.fac_min;
     return out;
   }
-  const double fac =
-      err == 0.0 ? s_.fac_max : std::clamp(s_.safety * std::pow(err, -0.2), s_.fac_min, s_.fac_max);
+  const double fac = ErrorStepFactor(err, -0.2, s_.safety, s_.fac_min, s_.fac_max);
   out.accepted = err <= 1.0 || force_accept;
   out.h_next = h * (out.accepted ? fac : std::min(1.0, fac));
   if (out.accepted) {

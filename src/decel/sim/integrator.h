@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -151,6 +152,14 @@ void DenseHermiteTerms(size_t n, double h, const double* x, const double* x1, co
 double HairerInitialStep(const Rhs& f, double t, const double* x, const double* f0, size_t n,
                          const double* atol, double rtol, double h_max, int order, double* tmp,
                          double* k2, long* evaluations);
+
+/// The next step's factor from a step's scaled error norm `err`, shared by DOPRI5 and DOP853
+/// (Hairer et al., §II.4, "Automatic step size control"): safety·err^power (power −1/(q+1), q the
+/// error estimate's order) kept within [fac_min, fac_max]; fac_max for a zero error.
+inline double ErrorStepFactor(double err, double power, double safety, double fac_min,
+                              double fac_max) {
+  return err == 0.0 ? fac_max : std::clamp(safety * std::pow(err, power), fac_min, fac_max);
+}
 
 struct Dopri5Settings {
   double rtol = 1e-9;
