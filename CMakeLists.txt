@@ -6,6 +6,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 include(GNUInstallDirs)
+# Build and install trees carry the same RUNPATH, the directories of the external shared
+# libraries (the project's own libraries are static): nothing is rewritten at install, so
+# CMake does not pad the build tree's RUNPATH with an empty entry (a trailing ':'), which
+# would make the dynamic loader search the current directory for shared libraries.
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 option(DECEL_BENCH "Build the benchmarks in bench/" OFF)
 option(DECEL_TESTS "Build the tests" ON)

@@ -30,6 +30,25 @@ foreach(layer core env aero dynamics decelerator events sim mc io)
     message(FATAL_ERROR "install: libdecel_${layer}.a missing")
   endif()
 endforeach()
+# No executable or module, installed or in the build tree, may carry an empty RUNPATH entry
+# (a leading, trailing or doubled ':'): the dynamic loader would then search the current
+# directory for shared libraries.
+find_program(readelf readelf)
+if(readelf)
+  file(GLOB_RECURSE installed ${prefix}/bin/* ${prefix}/lib/*.so)
+  file(GLOB built ${BUILD_DIR}/decel ${BUILD_DIR}/decel-mc ${BUILD_DIR}/python/decel/*.so)
+  set(elves ${installed} ${built})
+  foreach(f ${elves})
+    execute_process(COMMAND ${readelf} -d ${f} OUTPUT_VARIABLE dyn ERROR_QUIET)
+    if(dyn MATCHES "R(UN)?PATH\\)[^[]*\\[([^]]*)\\]")
+      set(path "${CMAKE_MATCH_2}")
+      if(path MATCHES "^:" OR path MATCHES ":$" OR path MATCHES "::")
+        message(FATAL_ERROR "${f}: RUNPATH '${path}' has an empty entry")
+      endif()
+    endif()
+  endforeach()
+endif()
+
 # No path of the source or build tree may be left in the package files.
 file(GLOB pkg_files ${prefix}/lib/cmake/decel/*.cmake)
 foreach(f ${pkg_files})
