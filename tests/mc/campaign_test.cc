@@ -182,5 +182,31 @@ TEST(Campaign, BadPathsAndUnitsAreDeckErrorsWithLocations) {
   }
 }
 
+// One mistake, one error: a dispersion of a path that is not in the deck does not also report
+// its distribution's keys as unknown, and a truncated normal's sigma with a wrong unit is not
+// also reported as "sigma > 0" missing.
+TEST(Campaign, EachMistakeIsReportedOnce) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "mc_errors_once";
+  fs::create_directories(dir);
+  std::string text = kDeck;
+  text.replace(text.find("RUNS"), 4, "5");
+  text.replace(text.find("SAMPLING"), 8, "monte_carlo");
+  text.replace(text.find("path: bodies[0].mass"), 20, "path: bodies[0].mas");
+  text.replace(text.find("uniform: {min: 900 m, max: 1100 m}"), 34,
+               "normal: {sigma: 5 deg}\n      truncate: {min: 900 m, max: 1100 m}");
+  std::ofstream(dir / "bad.yaml") << text;
+  try {
+    LoadCampaign((dir / "bad.yaml").string());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(e.diagnostics().size(), 2u) << msg;
+    EXPECT_NE(msg.find("no input 'bodies[0].mas' in the deck"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("normal.sigma: incompatible unit 'deg'"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("unknown key"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("needs sigma > 0"), std::string::npos) << msg;
+  }
+}
+
 }  // namespace
 }  // namespace decel::io

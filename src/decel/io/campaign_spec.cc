@@ -136,7 +136,9 @@ bool ParseDistribution(const MapReader& r, const Dimension& d, std::optional<dou
     ++found;
     MapReader m = r.Map("normal", true);
     const double mean = nominal && !m.Has("mean") ? *nominal : m.Quantity("mean", d);
+    const size_t errors_before = m.diag().size();
     const double sigma = m.Quantity("sigma", d, std::nullopt, MapReader::NonNegative());
+    const bool sigma_read = m.diag().size() == errors_before;  // else already reported
     *out = mc::Distribution::Normal(mean, sigma);
     if (r.Has("truncate")) {
       MapReader t = r.Map("truncate", true);
@@ -144,7 +146,7 @@ bool ParseDistribution(const MapReader& r, const Dimension& d, std::optional<dou
       out->lo = t.Quantity("min", d, -std::numeric_limits<double>::infinity());
       out->hi = t.Quantity("max", d, std::numeric_limits<double>::infinity());
       if (!(out->lo < out->hi)) t.Error("max", "truncation needs min < max");
-      if (sigma <= 0.0) m.Error("sigma", "a truncated normal needs sigma > 0");
+      if (sigma_read && sigma <= 0.0) m.Error("sigma", "a truncated normal needs sigma > 0");
     }
   }
   if (r.Has("uniform")) {
@@ -507,13 +509,11 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
       d.Error("path", fmt::format("no input '{}' in the deck (paths are written like "
                                   "bodies[0].mass or wind.east)",
                                   disp.path));
-      d.Get("normal");
-      d.Get("uniform");
-      d.Get("lognormal");
-      d.Get("choice");
-      d.Get("multiply");
-      d.Get("ensemble");
-      d.Get("truncate");
+      // The distribution is not read without a value to disperse: its keys are not unknown.
+      for (const char* k :
+           {"normal", "uniform", "lognormal", "choice", "multiply", "ensemble", "truncate"}) {
+        if (const DeckNode* n = d.Get(k)) MarkAllRead(*n);
+      }
       continue;
     }
     for (const auto& other : s.dispersions) {
