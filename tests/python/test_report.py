@@ -200,6 +200,8 @@ def test_run_report_content(run_report):
     assert [r[1][1].split(" ")[0] for r in rows] == [e["name"] for e in events]
     # ballast_drop is the deck's; the ground impact is implicit (lighter style).
     assert [cls for cls, _ in rows] == ["", "implicit"]
+    # The ground impact is located to a fraction of a millimetre either side of 0 m: 0.0.
+    assert rows[-1][1][head.index("probe altitude [m]")] == "0.0"
     hist = _history_rows(folder, ["time_s", "probe.altitude_m", "probe.speed_m_s"])
     for (cls, cells), e in zip(rows, events):
         row = min(hist, key=lambda h: abs(h["time_s"] - float(e["time_s"])))

@@ -221,6 +221,13 @@ def _num(v) -> Optional[float]:
     return f if math.isfinite(f) else None
 
 
+def _fmt_1(v: float) -> str:
+    """One decimal; a value that rounds to zero is 0.0, not -0.0 (a ground impact located a
+    nanometre below the surface)."""
+    text = f"{v:.1f}"
+    return "0.0" if text == "-0.0" else text
+
+
 def _fmt_t(v) -> str:
     f = _num(v)
     return "–" if f is None else f"{f:.4f}".rstrip("0").rstrip(".") if abs(f) < 1e5 else _fmt(f)
@@ -694,7 +701,7 @@ def _timeline_section(r, primary: Optional[str], deck_events: Optional[set]) -> 
         vals = []
         for q, digits in (("altitude_m", 0), ("speed_m_s", 5), ("qbar_Pa", 5), ("mach", 4)):
             v = _at(r, f"{primary}.{q}", e.time) if primary else None
-            vals.append("–" if v is None else f"{v:.1f}" if digits == 0 else _fmt(v, digits))
+            vals.append("–" if v is None else _fmt_1(v) if digits == 0 else _fmt(v, digits))
         name = _esc(e.name) + (' <span class="tag">implicit</span>' if implicit else "")
         rows.append((implicit, [str(k + 1), name, _fmt_t(e.time)] + vals +
                      [_esc(e.trigger), _esc("; ".join(acts))]))
