@@ -465,3 +465,13 @@ def test_real_campaign_round_trip(tmp_path, decel_binary):
     text = open(report.write_report(tmp_path / "mc")).read()
     _self_contained(text)
     assert "Decel campaign report" in text
+
+
+def test_event_altitude_rounding_to_zero_has_no_sign():
+    """A ground impact located a nanometre below the surface is 0.0 m in the events table."""
+    from decel.report import _fmt_1
+
+    assert _fmt_1(-3e-9) == "0.0"
+    assert _fmt_1(-0.0) == "0.0"
+    assert _fmt_1(-0.06) == "-0.1"
+    assert _fmt_1(1195.24) == "1195.2"
