@@ -47,10 +47,28 @@ monte_carlo:
     - {metric: mass, below: 11 kg, percentile: 99}
 )yaml";
 
-fs::path WriteDeck(const std::string& name, int runs, const char* sampling = "monte_carlo") {
+std::string DeckText(int runs, const char* sampling = "monte_carlo") {
   std::string text = kDeck;
   text.replace(text.find("RUNS"), 4, std::to_string(runs));
   text.replace(text.find("SAMPLING"), 8, sampling);
+  return text;
+}
+
+// Loads `text` as dir/bad.yaml, which must fail: the InputError's diagnostics.
+Diagnostics LoadBadCampaign(const fs::path& dir, const std::string& text) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << text;
+  try {
+    LoadCampaign((dir / "bad.yaml").string());
+  } catch (const InputError& e) {
+    return e.diagnostics();
+  }
+  ADD_FAILURE() << "expected InputError";
+  return {};
+}
+
+fs::path WriteDeck(const std::string& name, int runs, const char* sampling = "monte_carlo") {
+  const std::string text = DeckText(runs, sampling);
   const fs::path dir = fs::path(::testing::TempDir()) / ("mc_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -157,11 +175,7 @@ TEST(Campaign, ReplayReproducesTheRecord) {
 }
 
 TEST(Campaign, BadPathsAndUnitsAreDeckErrorsWithLocations) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "mc_errors";
-  fs::create_directories(dir);
-  std::string text = kDeck;
-  text.replace(text.find("RUNS"), 4, "5");
-  text.replace(text.find("SAMPLING"), 8, "monte_carlo");
+  std::string text = DeckText(5);
   text.replace(text.find("path: bodies[0].mass"), 20, "path: bodies[0].mas");
   text.replace(text.find("max: 1100 m"), 11, "max: 1100 s");
   auto line_of = [&](const std::string& what) {
@@ -169,43 +183,29 @@ TEST(Campaign, BadPathsAndUnitsAreDeckErrorsWithLocations) {
   };
   const std::string at_path = "bad.yaml:" + std::to_string(line_of("bodies[0].mas")) + ":";
   const std::string at_unit = "bad.yaml:" + std::to_string(line_of("1100 s")) + ":";
-  std::ofstream(dir / "bad.yaml") << text;
-  try {
-    LoadCampaign((dir / "bad.yaml").string());
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find(at_path), std::string::npos) << msg;
-    EXPECT_NE(msg.find("no input 'bodies[0].mas' in the deck"), std::string::npos) << msg;
-    EXPECT_NE(msg.find(at_unit), std::string::npos) << msg;
-    EXPECT_NE(msg.find("max"), std::string::npos) << msg;
-  }
+  const std::string msg =
+      LoadBadCampaign(fs::path(::testing::TempDir()) / "mc_errors", text).Format();
+  EXPECT_NE(msg.find(at_path), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no input 'bodies[0].mas' in the deck"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(at_unit), std::string::npos) << msg;
+  EXPECT_NE(msg.find("max"), std::string::npos) << msg;
 }
 
 // One mistake, one error: a dispersion of a path that is not in the deck does not also report
 // its distribution's keys as unknown, and a truncated normal's sigma with a wrong unit is not
 // also reported as "sigma > 0" missing.
 TEST(Campaign, EachMistakeIsReportedOnce) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "mc_errors_once";
-  fs::create_directories(dir);
-  std::string text = kDeck;
-  text.replace(text.find("RUNS"), 4, "5");
-  text.replace(text.find("SAMPLING"), 8, "monte_carlo");
+  std::string text = DeckText(5);
   text.replace(text.find("path: bodies[0].mass"), 20, "path: bodies[0].mas");
   text.replace(text.find("uniform: {min: 900 m, max: 1100 m}"), 34,
                "normal: {sigma: 5 deg}\n      truncate: {min: 900 m, max: 1100 m}");
-  std::ofstream(dir / "bad.yaml") << text;
-  try {
-    LoadCampaign((dir / "bad.yaml").string());
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(e.diagnostics().size(), 2u) << msg;
-    EXPECT_NE(msg.find("no input 'bodies[0].mas' in the deck"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("normal.sigma: incompatible unit 'deg'"), std::string::npos) << msg;
-    EXPECT_EQ(msg.find("unknown key"), std::string::npos) << msg;
-    EXPECT_EQ(msg.find("needs sigma > 0"), std::string::npos) << msg;
-  }
+  const Diagnostics d = LoadBadCampaign(fs::path(::testing::TempDir()) / "mc_errors_once", text);
+  const std::string msg = d.Format();
+  EXPECT_EQ(d.size(), 2u) << msg;
+  EXPECT_NE(msg.find("no input 'bodies[0].mas' in the deck"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("normal.sigma: incompatible unit 'deg'"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("unknown key"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("needs sigma > 0"), std::string::npos) << msg;
 }
 
 }  // namespace
