@@ -413,9 +413,8 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
         "group's inputs of the bias-corrected correlation ratio ε² (Kelley 1935) of the metric on "
         "the input, which keeps ensemble members and choices (classes of equal index); "
         "interactions are not counted. These are estimates from the campaign's cases: for "
-        "independent "
-        "inputs and a response additive in them the shares sum to 1, and sampling error can put "
-        "the sum a little above it.\n\n" +
+        "independent inputs and a response additive in them the shares sum to 1, and sampling "
+        "error can put the sum a little above it.\n\n" +
         TableHeader({"metric"}, groups);
     for (size_t m = 0; m < nm; ++m) {
       if (!s.metrics[m].listed) continue;
