@@ -56,6 +56,10 @@ TEST(Units, Refusals) {
   EXPECT_NE(Err("10 deg/", dim::kAngularRate).find("ends with an operator"), std::string::npos);
   EXPECT_NE(Err("10 m", dim::kNone).find("incompatible"), std::string::npos);
   EXPECT_NE(Err("nan m", dim::kLength).find("expected a number"), std::string::npos);
+  // The most negative int as an exponent (its magnitude does not fit an int).
+  EXPECT_NE(Err("1 m^-2147483648", dim::kLength).find("exponent -2147483648 in unit"),
+            std::string::npos);
+  EXPECT_NE(Err("1 m^-65", dim::kLength).find("out of range (at most ±64)"), std::string::npos);
 }
 
 TEST(Units, DimensionNames) {

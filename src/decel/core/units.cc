@@ -180,7 +180,8 @@ std::optional<UnitConversion> ParseUnit(std::string_view text, const Dimension& 
         if (error) *error = fmt::format("bad exponent in unit '{}'", text);
         return std::nullopt;
       }
-      if (std::abs(power) > kMaxUnitExponent) {
+      // Compared without std::abs: std::abs(INT_MIN) is undefined and lets m^-2147483648 by.
+      if (power > kMaxUnitExponent || power < -kMaxUnitExponent) {
         if (error) {
           *error = fmt::format("exponent {} in unit '{}' is out of range (at most ±{})", power,
                                text, kMaxUnitExponent);
