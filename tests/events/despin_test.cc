@@ -6,6 +6,7 @@
 #include <string>
 
 #include "decel/core/diagnostics.h"
+#include "decel/events/periodic_task.h"
 #include "decel/io/deck.h"
 #include "support/run_deck.h"
 
@@ -146,6 +147,35 @@ events:
   const std::string m2 = test_support::DeckErrors(twice, "twice.yaml");
   EXPECT_NE(m2.find("despin[1].body"), std::string::npos) << m2;
   EXPECT_NE(m2.find("already has despin controller 'despin'"), std::string::npos) << m2;
+}
+
+// A period finer than the run's clock: NextTick looped forever at 1e-18 s (k + 1 == k past
+// 2^53) and the deck ran no more; now the deck refuses it (at least 1e-12 of the end time)
+// and NextTick still ends.
+class Grid final : public events::PeriodicTask {
+ public:
+  explicit Grid(double p) : p_(p) {}
+  double period() const override { return p_; }
+  bool ShouldRun(const dynamics::DiscreteState&) const override { return true; }
+  bool Tick(const dynamics::System&, double, const double*,
+            dynamics::DiscreteState&) const override {
+    return false;
+  }
+
+ private:
+  double p_;
+};
+
+TEST(Despin, APeriodTheClockCannotResolveIsRefused) {
+  EXPECT_EQ(Grid(0.25).NextTick(0.5), 0.75);
+  EXPECT_EQ(Grid(1e-18).NextTick(500.0), std::nextafter(500.0, 1e300));
+  const std::string m = test_support::DeckErrors(Spinner("10 deg/s", "1e-18 s"), "fine.yaml");
+  // end_time 14 s: at least 1.4e-11 s.
+  EXPECT_NE(m.find("fine.yaml:12:13: error: despin[0].period: 1e-18 s is finer than the run's "
+                   "clock resolves: at least 1.4e-11 s"),
+            std::string::npos)
+      << m;
+  EXPECT_EQ(test_support::DeckErrors(Spinner("10 deg/s", "1.5e-11 s"), "fine.yaml"), "");
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -9,6 +11,18 @@
 namespace decel::io {
 
 using decelerator::ConnectorLaw;
+
+double ParseTickPeriod(const MapReader& r, double start_time, double end_time) {
+  const double period = r.Quantity("period", dim::kTime, std::nullopt, MapReader::Positive());
+  const double span = std::max({1.0, std::abs(start_time), std::abs(end_time)});
+  if (period > 0.0 && std::isfinite(span) && period < 1e-12 * span) {
+    r.Error("period", fmt::format("{} s is finer than the run's clock resolves: at least {} s "
+                                  "(1e-12 of the end time, and of 1 s)",
+                                  period, 1e-12 * span));
+    return 0.0;
+  }
+  return period;
+}
 
 Table1D ParseBreakpointTable(const MapReader& t, const char* x_key, const Dimension& x_dim,
                              const char* y_key, const Dimension& y_dim, bool need_two) {

@@ -19,4 +19,11 @@ Table1D ParseBreakpointTable(const MapReader& t, const char* x_key, const Dimens
 /// (docs/decelerator.md §5). `k` must be > 0, or ≥ 0 if `allow_zero_k` (a pure damper line).
 decelerator::ConnectorLaw ParseConnectorLaw(const MapReader& r, bool allow_zero_k = false);
 
+/// The `period` [s] of a despin controller, a sensor or a flight-software function: positive
+/// and at least 1e-12·max(1 s, |start_time|, |end_time|). The run loop takes ticks within
+/// 1e-12·max(1 s, |t|) of each other for one instant (sim/run.cc, TickSlack), so a finer grid
+/// cannot be kept; far finer, k·period no longer resolves t in double precision (a period of
+/// 1e-18 s looped forever looking for its next tick). Returns 0 after reporting an error.
+double ParseTickPeriod(const MapReader& r, double start_time, double end_time);
+
 }  // namespace decel::io

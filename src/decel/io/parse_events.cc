@@ -134,7 +134,7 @@ UserEvents ParseUserEvents(const MapReader& top, sim::Model* model) {
     return user;
   }
   // Flight software (despin controllers); their enabling events are resolved by ResolveEvents.
-  user.despin = ParseDespin(top, sys);
+  user.despin = ParseDespin(top, sys, model->start_time, model->end_time);
   std::vector<std::string> despin_names;
   for (const auto& dsp : user.despin) despin_names.push_back(dsp.settings.name);
   // Sensors and flight software (their decisions fire events); `after:` resolved later.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "decel/io/deck_lookup.h"
+#include "decel/io/parse_common.h"
 
 namespace decel::io {
 namespace {
@@ -140,7 +141,7 @@ FlightSoftwareDeck ParseFlightSoftware(const MapReader& top, sim::Model* model) 
     for (const auto& k : kScalars) types += std::string(", ") + k.type;
     const std::string type = r.String("type");
     const size_t body = ResolveBody(r, sys, "body");
-    const double period = r.Quantity("period", dim::kTime, std::nullopt, MapReader::Positive());
+    const double period = ParseTickPeriod(r, model->start_time, model->end_time);
     std::shared_ptr<events::Sensor> sensor;
     if (type == "imu") {
       if (sys.body_count() > body && sys.body(body).kind != BodyKind::kRigid6Dof) {
@@ -198,7 +199,7 @@ FlightSoftwareDeck ParseFlightSoftware(const MapReader& top, sim::Model* model) 
     }
     if (out.Find(name)) r.Error("name", fmt::format("duplicate flight-software name '{}'", name));
     const std::string type = r.Choice("type", {"threshold", "smart_trigger"});
-    const double period = r.Quantity("period", dim::kTime, std::nullopt, MapReader::Positive());
+    const double period = ParseTickPeriod(r, model->start_time, model->end_time);
     // input: SENSOR.OUTPUT
     const std::string in = r.String("input");
     events::SensorInput input;

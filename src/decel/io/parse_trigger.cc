@@ -8,6 +8,7 @@
 
 #include "decel/events/composite_trigger.h"
 #include "decel/io/deck_lookup.h"
+#include "decel/io/parse_common.h"
 
 namespace decel::io {
 namespace {
@@ -188,7 +189,8 @@ void ResolveEventReferences(const std::vector<EventReference>& refs,
   }
 }
 
-std::vector<DespinSpec> ParseDespin(const MapReader& top, const dynamics::System& sys) {
+std::vector<DespinSpec> ParseDespin(const MapReader& top, const dynamics::System& sys,
+                                    double start_time, double end_time) {
   std::vector<DespinSpec> out;
   for (const MapReader& r : top.MapList("despin")) {
     if (!r.valid()) continue;
@@ -215,7 +217,7 @@ std::vector<DespinSpec> ParseDespin(const MapReader& top, const dynamics::System
                                     sys.body(s.body).name, o.settings.name));
       }
     }
-    s.period = r.Quantity("period", dim::kTime, std::nullopt, MapReader::Positive());
+    s.period = ParseTickPeriod(r, start_time, end_time);
     s.on_above = r.Quantity("on_above", dim::kAngularRate, std::nullopt, MapReader::NonNegative());
     s.off_below =
         r.Quantity("off_below", dim::kAngularRate, std::nullopt, MapReader::NonNegative());

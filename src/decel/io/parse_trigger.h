@@ -63,6 +63,8 @@ struct DespinSpec {
 };
 
 /// `despin: [{name, body, period, on_above, off_below, torque, after}]`.
-std::vector<DespinSpec> ParseDespin(const MapReader& top, const dynamics::System& sys);
+/// `start_time` and `end_time` bound the period (ParseTickPeriod).
+std::vector<DespinSpec> ParseDespin(const MapReader& top, const dynamics::System& sys,
+                                    double start_time, double end_time);
 
 }  // namespace decel::io
