@@ -84,6 +84,29 @@ TEST(Cli, BadDeckExitsTwoAndOverwritesNothing) {
   EXPECT_NE(err.find("bad.yaml:1:9: error: bodies: expected a list"), std::string::npos) << err;
 }
 
+// Bytes that are not UTF-8 in the deck (the mutation fuzz): a located error before anything is
+// run or written (the run went ahead and summary.json, UTF-8 JSON, then failed to write).
+TEST(Cli, BytesThatAreNotUtf8) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "cli_utf8";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string deck =
+      "planet: {shape: flat, gravity: {model: constant, g: 9.8 m/s^2}}\n"
+      "atmosphere: {model: us1976}\n"
+      "bodies: [{name: ball, type: point_mass, mass: 2 kg, initial: {altitude: 10 m}}]\n"
+      "end_time: 1 s\n";
+  { std::ofstream(dir / "stray.yaml") << "name: dr\xd2op\n" << deck; }
+  const std::string run = kBin + " run " + (dir / "stray.yaml").string() + " -o " +
+                          (dir / "out").string() + " 2>" + (dir / "err.txt").string();
+  const int s = std::system(run.c_str());
+  EXPECT_TRUE(WIFEXITED(s) && WEXITSTATUS(s) == 2);
+  EXPECT_NE(Read(dir / "err.txt").find("stray.yaml:1:9: error: byte 0xd2 is not UTF-8 text"),
+            std::string::npos)
+      << Read(dir / "err.txt");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
 TEST(Cli, FailedRunExitsOneWithStatusInSummary) {
   const fs::path dir = fs::path(::testing::TempDir()) / "cli_fail";
   fs::remove_all(dir);

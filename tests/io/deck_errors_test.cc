@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "decel/io/deck.h"
+#include "decel/sim/recorder.h"
 #include "support/run_deck.h"
 
 namespace decel {
@@ -284,6 +285,22 @@ TEST(DeckErrors, HistoryRowsAreBounded) {
   EXPECT_NE(e.find("end_time:"), std::string::npos) << e;
   EXPECT_NE(e.find("set a longer output.interval"), std::string::npos) << e;
 }
+TEST(DeckErrors, HistoryValuesAreBounded) {
+  // 5e7 + 1 rows pass the row bound; times the point mass's columns they pass 1e9 values.
+  const std::string deck =
+      Replace(kGood, "end_time: 10 s", "end_time: 5e5 s\noutput: {interval: 0.01 s}");
+  const io::CompiledDeck ok = io::LoadDeckFromText(Replace(deck, "5e5 s", "5e3 s"), "ok.yaml");
+  const size_t columns = sim::Recorder(*ok.model).columns().size();
+  ASSERT_GT(columns, 20u);
+  const std::string e = Errors(deck);
+  EXPECT_EQ(e, fmt::format("test.yaml:12:20: error: output.interval: 5e+07 history rows of {} "
+                           "columns are {:.3g} values; at most 1e+09",
+                           columns, 50000001.0 * static_cast<double>(columns)));
+  // Without output.interval the error is at end_time (0.1 s rows by default).
+  EXPECT_NE(Errors(Replace(kGood, "end_time: 10 s", "end_time: 5e6 s"))
+                .find("test.yaml:11:11: error: end_time: 5e+07 history rows of"),
+            std::string::npos);
+}
 TEST(DeckErrors, IncludeListOutlivesItsYamlNode) {
   // A list `include: [a, b]` was read through a reference into a temporary (undefined
   // behaviour that AddressSanitizer reports as stack-use-after-scope); both files merge.
@@ -369,6 +386,69 @@ TEST(DeckErrors, IncludeOfADeviceFolderOrHugeFileIsRefused) {
                    "the deck and its includes may hold at most 64 MiB"),
             std::string::npos)
       << e;
+  std::filesystem::remove_all(dir);
+}
+TEST(DeckErrors, IncludedFilesAreCounted) {
+  // A list of 100,000 includes of one small file stayed under the byte and value limits but
+  // took 5 s to parse (the mutation fuzz), and nested include lists multiply: at most 1000
+  // files are read, each include counted every time it is read.
+  const std::string dir = UniqueDir();
+  { std::ofstream(dir + "/end.yaml") << "end_time: 10 s\n"; }
+  const auto deck_with = [&](int n) {
+    std::string list;
+    for (int i = 0; i < n; ++i) list += (i ? ", " : "") + std::string("end.yaml");
+    return Replace(kGood, "end_time: 10 s\n", "include: [" + list + "]\n");
+  };
+  EXPECT_EQ(test_support::DeckErrors(deck_with(1000), "test.yaml", dir), "");
+  const std::string e = test_support::DeckErrors(deck_with(1001), "test.yaml", dir);
+  EXPECT_EQ(e,
+            "test.yaml:11:1: error: include: the deck reads more than 1000 files (each include "
+            "counted every time it is read)");
+  std::filesystem::remove_all(dir);
+}
+TEST(DeckErrors, BytesThatAreNotUtf8AreLocated) {
+  // `name: good` with a stray 0xd2 (the fuzz): the deck ran, then summary.json (UTF-8 JSON
+  // holding the deck) failed to write after the outputs folder was made.
+  std::string e = Errors(Replace(kGood, "name: good", "name: go\xd2od"));
+  EXPECT_EQ(e, "test.yaml:1:9: error: byte 0xd2 is not UTF-8 text (a deck is UTF-8)");
+  // In a comment too (YAML is Unicode text); an overlong '/' and a surrogate are not UTF-8.
+  e = Errors(kGood + "# \xc0\xaf\n");
+  EXPECT_EQ(e, "test.yaml:12:3: error: byte 0xc0 is not UTF-8 text (a deck is UTF-8)");
+  e = Errors(kGood + "x: \xed\xa0\x80\n");
+  EXPECT_EQ(e, "test.yaml:12:4: error: byte 0xed is not UTF-8 text (a deck is UTF-8)");
+  // A cut sequence at the very end of the text.
+  e = Errors(kGood + "description: \xe2\x82");
+  EXPECT_EQ(e, "test.yaml:12:14: error: byte 0xe2 is not UTF-8 text (a deck is UTF-8)");
+  // Well-formed multibyte text is a deck's own: ° (2 bytes), € (3), 𝛼 (4).
+  EXPECT_EQ(Errors(Replace(kGood, "name: good", "name: good\ndescription: 5° € \xf0\x9d\x9b\xbc")),
+            "");
+}
+TEST(DeckErrors, ASectionThatIsNotAMapIsOneLocatedError) {
+  // On Titan the atmosphere section is required; given as a list it was reported twice, the
+  // second time as "<input>: error: an atmosphere section is required" with no place.
+  std::string text =
+      Replace(kGood, "planet: {shape: flat,", "planet: {catalog: titan, shape: flat,");
+  text = Replace(text, "atmosphere: {model: us1976}", "atmosphere: [us1976]");
+  EXPECT_EQ(Errors(text),
+            "test.yaml:3:13: error: atmosphere: expected a map of keys but found a list");
+  // Absent, it is one error at the deck's first key.
+  EXPECT_NE(Errors(Replace(text, "atmosphere: [us1976]\n", ""))
+                .find("test.yaml:1:1: error: atmosphere: an atmosphere section is required for "
+                      "planet 'titan'"),
+            std::string::npos);
+}
+TEST(DeckErrors, EmptyTableIsLocatedAtTheKeyThatNamesIt) {
+  // /proc/self/mem is a regular file that reads as nothing: "FILE: error: the table file has
+  // no header row" had no line; it is the deck key's.
+  const std::string dir = UniqueDir();
+  { std::ofstream(dir + "/empty.csv") << "# only a comment\n"; }
+  for (const std::string& file : {dir + "/empty.csv", std::string("/proc/self/mem")}) {
+    const std::string e = Errors(
+        Replace(kGood, "atmosphere: {model: us1976}",
+                "atmosphere: {model: table, file: " + file + ", molar_mass: 0.0289644 kg/mol}"));
+    EXPECT_EQ(e, "test.yaml:3:34: error: atmosphere.file: table file '" + file +
+                     "': the table file has no header row");
+  }
   std::filesystem::remove_all(dir);
 }
 TEST(DeckErrors, TableOfADeviceIsRefused) {

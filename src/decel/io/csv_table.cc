@@ -108,7 +108,9 @@ CsvTable CsvTable::Read(const std::string& path, Diagnostics& diag, const DeckNo
     t.row_lines_.push_back(lineno);
     ++t.rows_;
   }
-  if (!have_header) diag.Add(Diagnostic{path, 0, 0, "", "the table file has no header row"});
+  // No line to point at: at the deck key that names the file (an empty file, or one such as
+  // /proc/self/mem that is regular but reads as nothing).
+  if (!have_header) file_error("the table file has no header row");
   return t;
 }
 

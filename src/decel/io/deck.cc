@@ -59,6 +59,8 @@ std::shared_ptr<const sim::Model> CompileModel(const DeckNode& root,
                  model->initial_state.data() + sys.offset(b));
   }
   PlaceElementStates(model.get());
+  BoundHistory(top, *model);
+  if (diag.size() > errors_before) return nullptr;
   return model;
 }
 

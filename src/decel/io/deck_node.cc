@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string_view>
 
 namespace decel::io {
 namespace fs = std::filesystem;
@@ -19,6 +20,7 @@ struct LoadContext {
   std::vector<std::string> stack;  // files being loaded (cycle detection)
   size_t bytes = 0;                // text read so far, every file counted each time it is read
   size_t nodes = 0;                // nodes built so far, an alias counted at every use
+  size_t files = 0;                // files read so far, every file counted each time it is read
   bool exceeded = false;           // a limit was hit: the tree is incomplete, stop building
 };
 
@@ -189,6 +191,41 @@ bool CountNodes(const YAML::Node& y, LoadContext& ctx, int depth, YAML::Mark* at
   return false;
 }
 
+// The offset of the first byte of `text` that is not well-formed UTF-8 (RFC 3629: no overlong
+// forms, no surrogates, nothing past U+10FFFF), or npos.
+size_t FirstInvalidUtf8(std::string_view text) {
+  size_t i = 0;
+  while (i < text.size()) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b < 0x80) {
+      ++i;
+      continue;
+    }
+    size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (b >= 0xC2 && b <= 0xDF) {
+      len = 2;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      len = 3;
+      if (b == 0xE0) lo = 0xA0;
+      if (b == 0xED) hi = 0x9F;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      len = 4;
+      if (b == 0xF0) lo = 0x90;
+      if (b == 0xF4) hi = 0x8F;
+    } else {
+      return i;
+    }
+    if (i + len > text.size()) return i;
+    for (size_t k = 1; k < len; ++k) {
+      const auto c = static_cast<unsigned char>(text[i + k]);
+      if (k == 1 ? (c < lo || c > hi) : (c < 0x80 || c > 0xBF)) return i;
+    }
+    i += len;
+  }
+  return std::string_view::npos;
+}
+
 DeckNode FromText(const std::string& text, const std::string& name, const std::string& base_dir,
                   LoadContext& ctx, const SourceMark& from, int depth) {
   auto file = std::make_shared<const std::string>(name);
@@ -196,6 +233,18 @@ DeckNode FromText(const std::string& text, const std::string& name, const std::s
   if (ctx.bytes > kMaxDeckBytes) {
     ExceedLimit(ctx, from.file ? from : SourceMark{file, 1, 1}, "",
                 fmt::format("the deck and its includes exceed {} MiB", kMaxDeckBytes >> 20));
+    return DeckNode{};
+  }
+  // A deck is UTF-8 text (as YAML is): a stray byte would pass the YAML reader, run, and fail
+  // only when summary.json, which is UTF-8 JSON, holds the deck.
+  if (const size_t bad = FirstInvalidUtf8(text); bad != std::string_view::npos) {
+    const auto begin = text.begin();
+    const auto line = std::count(begin, begin + static_cast<std::ptrdiff_t>(bad), '\n') + 1;
+    const size_t nl = bad == 0 ? std::string::npos : text.rfind('\n', bad - 1);
+    const size_t column = bad - (nl == std::string::npos ? 0 : nl + 1) + 1;
+    ErrorAtMark(*ctx.diag, SourceMark{file, static_cast<int>(line), static_cast<int>(column)}, "",
+                fmt::format("byte 0x{:02x} is not UTF-8 text (a deck is UTF-8)",
+                            static_cast<unsigned char>(text[bad])));
     return DeckNode{};
   }
   YAML::Node y;
@@ -276,6 +325,13 @@ DeckNode LoadFileImpl(const std::string& path, LoadContext& ctx, const SourceMar
   if (std::find(ctx.stack.begin(), ctx.stack.end(), path) != ctx.stack.end()) {
     ErrorAtMark(*ctx.diag, from ? *from : SourceMark{}, "include",
                 fmt::format("include cycle: '{}' includes itself", path));
+    return DeckNode{};
+  }
+  if (++ctx.files > kMaxDeckFiles) {
+    ExceedLimit(ctx, from ? *from : SourceMark{}, from ? "include" : "",
+                fmt::format("the deck reads more than {} files (each include counted every time "
+                            "it is read)",
+                            kMaxDeckFiles));
     return DeckNode{};
   }
   std::optional<std::string> text = ReadDeckFile(path, ctx, from);
@@ -475,6 +531,9 @@ void MapReader::Error(const std::string& key, const std::string& message) const 
     AddError(*diag_, *n, message);
   } else if (node_) {
     ErrorAtMark(*diag_, node_->mark, node_->path.empty() ? key : node_->path + "." + key, message);
+  } else if (reported_ && !parent_) {
+    // Not a map (the constructor said so), or inside one that is not: nothing in it can be
+    // read, and what the caller finds missing follows from that one diagnostic.
   } else if (parent_) {
     // An absent map: located at the map that lacks it.
     const std::string map_path = parent_->path.empty() ? key_ : parent_->path + "." + key_;

@@ -62,6 +62,10 @@ inline constexpr size_t kMaxDeckBytes = size_t{64} << 20;
 /// counted at every place it is used (a few hundred bytes of nested aliases would otherwise
 /// expand to billions of values).
 inline constexpr size_t kMaxDeckNodes = 1'000'000;
+/// Files read: the deck and its includes, each counted every time it is read. A list of
+/// 100,000 includes of one small file stays under the byte and value limits yet took seconds
+/// to parse (and nested include lists multiply).
+inline constexpr size_t kMaxDeckFiles = 1000;
 /// Depth of nested lists and maps, includes counting as one level.
 inline constexpr int kMaxDeckDepth = 64;
 /// Items of a list of maps read by MapReader::MapList (bodies, parachutes, events, ...),

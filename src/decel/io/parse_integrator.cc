@@ -7,10 +7,20 @@
 #include <string>
 
 #include "decel/sim/cvode_integrator.h"
+#include "decel/sim/recorder.h"
 
 namespace decel::io {
 namespace {
 constexpr double kHalfPi = 1.5707963267948966;  // π/2
+
+// A history bound exceeded: at output.interval if the deck sets it, else at end_time.
+void HistoryBoundError(const MapReader& top, const std::string& why) {
+  const MapReader outr = top.Map("output");
+  if (outr.valid() && outr.Has("interval"))
+    outr.Error("interval", why);
+  else
+    top.Error("end_time", why + " (set a longer output.interval)");
+}
 }  // namespace
 
 void ParseIntegrator(const MapReader& top, sim::Model* model) {
@@ -67,13 +77,24 @@ void ParseIntegrator(const MapReader& top, sim::Model* model) {
   constexpr double kMaxRows = 1e8;
   const double rows = (model->end_time - model->start_time) / model->output.interval;
   if (std::isfinite(model->end_time) && !(rows <= kMaxRows)) {
-    const std::string why =
-        fmt::format("{} s to the end time at {} s intervals is {:.3g} history rows; at most {:.0e}",
-                    model->end_time - model->start_time, model->output.interval, rows, kMaxRows);
-    if (outr.valid() && outr.Has("interval"))
-      outr.Error("interval", why);
-    else
-      top.Error("end_time", why + " (set a longer output.interval)");
+    HistoryBoundError(
+        top,
+        fmt::format("{} s to the end time at {} s intervals is {:.3g} history rows; at most "
+                    "{:.0e}",
+                    model->end_time - model->start_time, model->output.interval, rows, kMaxRows));
+  }
+}
+
+void BoundHistory(const MapReader& top, const sim::Model& model) {
+  // Some 17-20 bytes a cell in the CSV (examples/first_drop.yaml: 751 bytes a row of 43): 1e9
+  // cells are about 20 GB.
+  constexpr double kMaxCells = 1e9;
+  const double rows = std::floor((model.end_time - model.start_time) / model.output.interval) + 1;
+  const double columns = static_cast<double>(sim::Recorder(model).columns().size());
+  if (!(rows * columns <= kMaxCells)) {
+    HistoryBoundError(
+        top, fmt::format("{:.3g} history rows of {} columns are {:.3g} values; at most {:.0e}",
+                         rows, columns, rows * columns, kMaxCells));
   }
 }
 

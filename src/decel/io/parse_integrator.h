@@ -11,4 +11,10 @@ namespace decel::io {
 /// top.diag().
 void ParseIntegrator(const MapReader& top, sim::Model* model);
 
+/// At most 1e9 history cells (rows, from the end time and output interval, times columns): the
+/// row bound alone let a deck of 281 columns ask for 1e8 rows, some 450 GB of history. Called
+/// on the complete model (its columns are the Recorder's); the error is at output.interval, or
+/// at end_time without one.
+void BoundHistory(const MapReader& top, const sim::Model& model);
+
 }  // namespace decel::io
