@@ -219,7 +219,7 @@ int Run(const std::string& deck, std::string out_dir, bool quiet, const RunCheck
     r = decel::sim::Run(*d.model, &history, options);
     decel::io::WriteEventsCsv((fs::path(out_dir) / "events.csv").string(), r);
     decel::io::WriteFileAtomic((fs::path(out_dir) / "summary.json").string(),
-                               decel::io::MakeSummary(d, r).dump(2) + "\n");
+                               decel::io::JsonText(decel::io::MakeSummary(d, r), 2) + "\n");
   } catch (const decel::io::OutputFolderBusy& e) {
     std::cerr << fmt::format("decel: {}; nothing was run\n", e.what());
     return kExitBadInput;

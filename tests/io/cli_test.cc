@@ -107,6 +107,29 @@ TEST(Cli, BytesThatAreNotUtf8) {
   fs::remove_all(dir);
 }
 
+// A deck whose file name is not UTF-8 runs, and its summary.json stays valid JSON: the bytes of
+// the name that are not UTF-8 are written as U+FFFD.
+TEST(Cli, FileNameThatIsNotUtf8) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "cli_utf8_name";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream(dir / "dr\xd2op.yaml")
+        << "planet: {shape: flat, gravity: {model: constant, g: 9.8 m/s^2}}\n"
+           "atmosphere: {model: us1976}\n"
+           "bodies: [{name: ball, type: point_mass, mass: 2 kg, initial: {altitude: 10 m}}]\n"
+           "end_time: 1 s\n";
+  }
+  const std::string run = kBin + " run '" + (dir / "dr\xd2op.yaml").string() + "' -o " +
+                          (dir / "out").string() + " -q 2>" + (dir / "err.txt").string();
+  const int s = std::system(run.c_str());
+  EXPECT_TRUE(WIFEXITED(s) && WEXITSTATUS(s) == 0) << Read(dir / "err.txt");
+  const std::string summary = Read(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("dr\xef\xbf\xbdop.yaml"), std::string::npos) << summary.substr(0, 300);
+  EXPECT_EQ(summary.find("\xd2"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Cli, FailedRunExitsOneWithStatusInSummary) {
   const fs::path dir = fs::path(::testing::TempDir()) / "cli_fail";
   fs::remove_all(dir);

@@ -501,7 +501,8 @@ CampaignOutcome RunCampaign(const Campaign& c0, const CampaignOptions& o) {
   fs::create_directories(o.out_dir);
   const OutputFolderLock lock(o.out_dir);
   const fs::path dir(o.out_dir);
-  const std::string manifest = Manifest(c, o.shard_index, o.shard_count, ChainOf(o)).dump(2) + "\n";
+  const std::string manifest =
+      JsonText(Manifest(c, o.shard_index, o.shard_count, ChainOf(o)), 2) + "\n";
   const std::string header = CasesHeader(c.spec);
   const fs::path cases = dir / "cases.csv";
   CampaignOutcome out;
@@ -682,7 +683,7 @@ void MergeShards(const std::vector<std::string>& dirs, const std::string& out_di
   const ojson m0 = ojson::parse(ReadText(fs::path(dirs.front()) / "manifest.json"));
   const ChainInfo chain{m0.value("checkpoint_at", ""), m0.value("restart_from", "")};
   WriteFileAtomic((fs::path(out_dir) / "manifest.json").string(),
-                  Manifest(c, 0, 1, chain).dump(2) + "\n");
+                  JsonText(Manifest(c, 0, 1, chain), 2) + "\n");
   fs::remove_all(fs::path(out_dir) / "checkpoints");
   for (const auto& d : dirs) {
     if (!fs::is_directory(fs::path(d) / "checkpoints")) continue;
@@ -768,7 +769,8 @@ std::pair<std::string, std::string> ReplayCase(const std::string& dir, uint64_t 
   CsvHistoryWriter history((fs::path(out_dir) / "history.csv").string());
   const sim::RunResult r = sim::Run(*cd.model, &history, options);
   WriteEventsCsv((fs::path(out_dir) / "events.csv").string(), r);
-  WriteFileAtomic((fs::path(out_dir) / "summary.json").string(), MakeSummary(cd, r).dump(2) + "\n");
+  WriteFileAtomic((fs::path(out_dir) / "summary.json").string(),
+                  JsonText(MakeSummary(cd, r), 2) + "\n");
   return {fresh, on_file};
 }
 

@@ -497,7 +497,7 @@ void WriteReports(const Campaign& c, const std::string& dir_s) {
     }
     sum["sensitivity_share"] = jo;
   }
-  WriteFileAtomic((dir / "summary.json").string(), sum.dump(2) + "\n");
+  WriteFileAtomic((dir / "summary.json").string(), JsonText(sum, 2) + "\n");
   WriteFileAtomic((dir / "summary.md").string(), md);
 
   WriteFileAtomic((dir / "convergence.csv").string(), conv);

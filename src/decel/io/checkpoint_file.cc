@@ -468,7 +468,7 @@ sim::RunState CheckpointFromJson(const json& j, const std::string& where,
 
 void WriteCheckpointFile(const std::string& path, const sim::RunState& state,
                          const CheckpointOrigin& origin) {
-  WriteFileAtomic(path, CheckpointToJson(state, origin).dump(1) + "\n");
+  WriteFileAtomic(path, JsonText(CheckpointToJson(state, origin), 1) + "\n");
 }
 
 sim::RunState ReadCheckpointFile(const std::string& path, CheckpointOrigin* origin) {

@@ -67,6 +67,14 @@ class CsvHistoryWriter final : public sim::HistorySink {
   std::string error_;  ///< the first write error, if any
 };
 
+/// JSON text of `j` for a file (`indent` as in nlohmann's dump). A string byte that is not UTF-8
+/// (a folder or file name in another encoding, from the command line or the file system)
+/// becomes U+FFFD, so the file is valid JSON and the write does not fail after the run.
+template <class Json>
+std::string JsonText(const Json& j, int indent) {
+  return j.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
+
 /// The deck tree as JSON (scalars as written, with their units).
 nlohmann::json DeckToJson(const DeckNode& node);
 

@@ -569,7 +569,7 @@ StudyOutcome RunStudy(const Study& st, const StudyOptions& o) {
     throw std::runtime_error("cannot write study.csv");
   }
   closer.f = nullptr;
-  WriteFileAtomic((dir / "summary.json").string(), sum.dump(2) + "\n");
+  WriteFileAtomic((dir / "summary.json").string(), JsonText(sum, 2) + "\n");
   out.console = console;
   return out;
 }
