@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -26,7 +27,8 @@ namespace {
 struct Args {
   std::string deck, out, shard, cases_dir, save_histories, checkpoint_at, restart_from;
   uint64_t decimate = 1;
-  uint64_t runs = 0, seed = 0, replay_case = 0;
+  std::optional<uint64_t> runs, seed;  // unset: the deck's (0 is a seed; 0 runs is refused)
+  uint64_t replay_case = 0;
   int threads = 0;
   bool resume = false, sensitivity = false, quiet = false;
   std::vector<std::string> dirs;
@@ -129,8 +131,14 @@ int RunMcRanks(const Ranks& ranks) {
   }
   io::CampaignOptions o;
   o.out_dir = a.out.empty() ? (fs::path("out") / (c.name + "_mc")).string() : a.out;
-  if (a.runs) o.runs = a.runs;
-  if (a.seed) o.seed = a.seed;
+  o.runs = a.runs;
+  o.seed = a.seed;
+  if (o.runs) {
+    if (const std::string why = io::RunCountProblem(c.spec, *o.runs); !why.empty()) {
+      std::cerr << "decel: --runs " << *o.runs << ": " << why << "; nothing was run\n";
+      return 2;
+    }
+  }
   // Default: all cores, shared among the ranks.
   o.threads =
       a.threads > 0
@@ -344,7 +352,8 @@ McCommands AddMcCommands(CLI::App& app) {
   c.mc->add_option("-o,--output", a.out, "Output folder (default out/<name>_mc)");
   c.mc->add_option("--runs", a.runs, "Number of cases (overrides the deck)");
   c.mc->add_option("--seed", a.seed, "Campaign seed (overrides the deck)");
-  c.mc->add_option("--threads", a.threads, "Worker threads (default: all cores)");
+  c.mc->add_option("--threads", a.threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, io::kMaxThreads));
   c.mc->add_flag("--resume", a.resume, "Complete an interrupted campaign in the output folder");
   c.mc->add_option("--shard", a.shard,
                    "Run only cases K, K+N, ... (K/N); combine with decel merge");

@@ -20,7 +20,8 @@ void AddStudyCommand(CLI::App& app, StudyCommand* c) {
       "study", "Run a deck's study section: a design of experiments and/or an optimisation");
   c->command->add_option("deck", c->deck, "Deck file (YAML) with a study section")->required();
   c->command->add_option("-o,--output", c->out, "Output folder (default out/<name>_study)");
-  c->command->add_option("--threads", c->threads, "Worker threads (default: all cores)");
+  c->command->add_option("--threads", c->threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, io::kMaxThreads));
   c->command->add_flag("-q,--quiet", c->quiet, "Print only the result");
 }
 

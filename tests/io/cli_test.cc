@@ -193,4 +193,28 @@ TEST(Cli, CampaignDeckRunsItsNominalCaseAndCheckSaysWhatTheDeckHolds) {
   EXPECT_NE(check.find("campaign: 200 runs, 7 dispersions"), std::string::npos) << check;
 }
 
+// The campaign command line (the mutation fuzz of `decel mc`; docs/monte_carlo.md "Limits"):
+// `--runs 0` and a count beyond 1e8 are refused before the output folder is made (0 ran the
+// deck's 1000 runs, 1e12 threw std::bad_alloc after making the folder, 2^64 - 1 crashed),
+// `--threads` is 1 to 1024 (1000 threads aborted under an 8 GB address-space limit; -1 meant
+// all cores without a word), and `--seed 0` is a seed (it ran the deck's seed 99).
+TEST(Cli, CampaignRunsSeedAndThreadsOnTheCommandLine) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "cli_mc_bounds";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "out";
+  const std::string mc =
+      kBin + " mc " + kSrc + "/tests/mc/trivial_mc.yaml -q -o " + out.string() + " ";
+  for (const char* bad :
+       {"--runs 0", "--runs 100000001", "--runs 1000000000000", "--runs 18446744073709551615",
+        "--threads 0", "--threads -1", "--threads 1025"}) {
+    EXPECT_EQ(Exit(mc + bad), 2) << bad;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+  ASSERT_EQ(Exit(mc + "--runs 3 --seed 0 --threads 1"), 0);
+  const std::string manifest = Read(out / "manifest.json");
+  EXPECT_NE(manifest.find("\"runs\": 3,"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"seed\": 0,"), std::string::npos) << manifest;
+}
+
 }  // namespace

@@ -247,5 +247,84 @@ TEST(Study, BadInputIsLocatedAndWritesNothing) {
   fs::remove_all(dir);
 }
 
+// What a study holds before its first run is bounded (the mutation fuzz; docs/studies.md
+// "Limits"), each as one located error: a study's campaign has at most 1e6 runs (2^30 threw
+// std::bad_alloc after study.csv was begun: a slot per case); the response surface's
+// least-squares fit at most 1e8 cells and 1e11 points x terms^2 (Box-Behnken on 300 inputs:
+// 179,400 points and 45,451 terms, 65 GB); a repeated input or metric is one error, not one per
+// earlier copy (300 copies of an input gave 44,850).
+TEST(Study, DesignsAndCampaignsAreBoundedBeforeAnythingRuns) {
+  auto load_errors = [](const std::string& text) {
+    const fs::path dir = UniqueTempDir("decel_study_bounds_");
+    WriteFile(dir / "bad.yaml", text);
+    std::string msg = "no error";
+    size_t n = 0;
+    try {
+      LoadStudy((dir / "bad.yaml").string());
+    } catch (const InputError& e) {
+      msg = e.diagnostics().Format();
+      n = e.diagnostics().size();
+    }
+    fs::remove_all(dir);
+    return std::make_pair(n, msg);
+  };
+  // The campaign study with 1e6 + 1 runs: at monte_carlo.runs (line 27 of the deck).
+  std::string text = ReadFile(kDir + "vacuum_campaign.yaml");
+  text.replace(text.find("runs: 16"), 8, "runs: 1000001");
+  auto [n, msg] = load_errors(text);
+  EXPECT_EQ(n, 1u) << msg;
+  EXPECT_NE(msg.find("bad.yaml:27:9: error: monte_carlo.runs: a study runs the campaign at every "
+                     "point and keeps its cases' metrics: at most 1000000 runs"),
+            std::string::npos)
+      << msg;
+  // 300 inputs, the thresholds of 300 events, on Box-Behnken (at design.type) and on a
+  // 100-point Latin hypercube (allowed: 100 points determine no surface of 300 inputs).
+  std::string events, inputs;
+  for (int k = 0; k < 300; ++k) {
+    events += "  - {name: e" + std::to_string(k) + ", when: {altitude_below: " + std::to_string(k) +
+              " m}, body: probe, actions: [terminate]}\n";
+    inputs += "    - {path: \"events[" + std::to_string(k) +
+              "].when.altitude_below\", min: " + std::to_string(k) +
+              " m, max: " + std::to_string(k + 1) + " m}\n";
+  }
+  const std::string base = ReadFile(kDir + "vacuum_drop.yaml");
+  std::string many = base.substr(0, base.find("study:"));
+  many += "events:\n" + events + "study:\n  inputs:\n" + inputs +
+          "  metrics:\n    - {name: final_altitude, final: probe.altitude_m}\n  design: ";
+  std::tie(n, msg) = load_errors(many + "{type: box_behnken}\n");
+  EXPECT_EQ(n, 1u) << msg.substr(0, 2000);
+  EXPECT_NE(msg.find("error: study.design.type: 179401 points on 300 inputs are too many for "
+                     "the response surfaces (a 45451-term least-squares fit"),
+            std::string::npos)
+      << msg.substr(0, 2000);
+  std::tie(n, msg) = load_errors(many + "{type: latin_hypercube, points: 100}\n");
+  EXPECT_EQ(n, 0u) << msg.substr(0, 2000);
+  // 14 inputs on 1e6 Latin-hypercube points: a 120-term quadratic, 1.2e8 cells (at points).
+  std::string fourteen =
+      base.substr(0, base.find("study:")) + "events:\n" + events + "study:\n  inputs:\n";
+  for (int k = 0; k < 14; ++k) {
+    fourteen += "    - {path: \"events[" + std::to_string(k) +
+                "].when.altitude_below\", min: " + std::to_string(k) +
+                " m, max: " + std::to_string(k + 1) + " m}\n";
+  }
+  fourteen += "  metrics:\n    - {name: final_altitude, final: probe.altitude_m}\n  design: ";
+  std::tie(n, msg) = load_errors(fourteen + "{type: latin_hypercube, points: 1000000}\n");
+  EXPECT_EQ(n, 1u) << msg;
+  EXPECT_NE(msg.find("error: study.design.points: 1000000 points on 14 inputs are too many"),
+            std::string::npos)
+      << msg;
+  std::tie(n, msg) = load_errors(fourteen + "{type: latin_hypercube, points: 100000}\n");
+  EXPECT_EQ(n, 0u) << msg;
+  // An input three times and a metric three times: two errors each.
+  text = base;
+  const std::string input =
+      "    - path: bodies[0].initial.speed\n      min: 5 m/s\n      max: 25 m/s\n";
+  text.replace(text.find(input), input.size(), input + input + input);
+  const std::string metric = "    - {name: final_rate, final: probe.v_down_m_s}\n";
+  text.replace(text.find(metric), metric.size(), metric + metric + metric);
+  std::tie(n, msg) = load_errors(text);
+  EXPECT_EQ(n, 4u) << msg;
+}
+
 }  // namespace
 }  // namespace decel::io

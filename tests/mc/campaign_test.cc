@@ -208,5 +208,166 @@ TEST(Campaign, EachMistakeIsReportedOnce) {
   EXPECT_EQ(msg.find("needs sigma > 0"), std::string::npos) << msg;
 }
 
+// Nothing is allocated per case before the first case runs beyond what the limits bound
+// (docs/monte_carlo.md "Limits"): `runs` above 1e8 is located at the key; Latin hypercube
+// strata (4 bytes a case and input) at most 1e8; a `--runs` override out of range is refused
+// before the output folder is made (1e12 runs threw std::bad_alloc from the resume bitmap
+// after making it, and 2^64 - 1 crashed).
+TEST(Campaign, RunCountsAreBounded) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "mc_run_bounds";
+  std::string msg = LoadBadCampaign(dir, DeckText(100000001)).Format();
+  EXPECT_NE(msg.find("bad.yaml:13:9: error: monte_carlo.runs: value 100000001 is out of range"),
+            std::string::npos)
+      << msg;
+  // Two sampled inputs: 5e7 runs are 1e8 strata (allowed), 5e7 + 1 are not.
+  EXPECT_NO_THROW(
+      LoadCampaign((WriteDeck("lhs_ok", 50000000, "latin_hypercube") / "deck.yaml").string()));
+  msg = LoadBadCampaign(dir, DeckText(50000001, "latin_hypercube")).Format();
+  EXPECT_NE(msg.find("bad.yaml:13:9: error: monte_carlo.runs: latin_hypercube keeps a stratum per "
+                     "case and input: 50000001 runs x 2 inputs is more than 100000000"),
+            std::string::npos)
+      << msg;
+  const fs::path deck = WriteDeck("run_bounds", 5) / "deck.yaml";
+  const Campaign c = LoadCampaign(deck.string());
+  for (uint64_t runs : {uint64_t{0}, uint64_t{100000001}, uint64_t{1000000000000}, ~uint64_t{0}}) {
+    CampaignOptions o = Opt(dir / "out", 1);
+    o.runs = runs;
+    fs::remove_all(dir / "out");
+    EXPECT_THROW(RunCampaign(c, o), std::runtime_error) << runs;
+    EXPECT_FALSE(fs::exists(dir / "out")) << runs;
+    EXPECT_NE(RunCountProblem(c.spec, runs), "") << runs;
+  }
+  EXPECT_EQ(RunCountProblem(c.spec, 100000000), "");
+}
+
+// A path belongs to one correlation set, once: in two sets, or twice in one, it is a located
+// error at the path (it was refused only when the campaign started: "an input belongs to two
+// correlation sets or does not exist", unlocated, after the output folder was written).
+TEST(Campaign, APathInTwoCorrelationSetsIsLocated) {
+  std::string text = DeckText(5);
+  text.replace(
+      text.find("  metrics:"), 0,
+      "  correlations:\n"
+      "    - {paths: [\"bodies[0].mass\", \"bodies[0].initial.altitude\"], "
+      "coefficient: 0.5}\n"
+      "    - {paths: [\"bodies[0].initial.altitude\", \"bodies[0].mass\"], "
+      "coefficient: -0.5}\n"
+      "    - {paths: [\"bodies[0].mass\", \"bodies[0].mass\"], matrix: [[1, 0], [0, 1]]}\n");
+  const Diagnostics d = LoadBadCampaign(fs::path(::testing::TempDir()) / "mc_corr_twice", text);
+  const std::string msg = d.Format();
+  EXPECT_EQ(d.size(), 4u) << msg;
+  EXPECT_NE(msg.find("bad.yaml:26:16: error: monte_carlo.correlations[1].paths[0]: "
+                     "'bodies[0].initial.altitude' is already in "
+                     "correlations[0]"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("bad.yaml:26:46: error: monte_carlo.correlations[1].paths[1]: "
+                     "'bodies[0].mass' is already in correlations[0]"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("bad.yaml:27:16: error: monte_carlo.correlations[2].paths[0]: "
+                     "'bodies[0].mass' is already in correlations[0]"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("bad.yaml:27:34: error: monte_carlo.correlations[2].paths[1]: "
+                     "'bodies[0].mass' is already in correlations[0]"),
+            std::string::npos)
+      << msg;
+  // Twice in one set (and in no other).
+  text = DeckText(5);
+  text.replace(text.find("  metrics:"), 0,
+               "  correlations:\n"
+               "    - {paths: [\"bodies[0].mass\", \"bodies[0].mass\"], coefficient: 0.5}\n");
+  const std::string msg2 =
+      LoadBadCampaign(fs::path(::testing::TempDir()) / "mc_corr_twice", text).Format();
+  EXPECT_NE(msg2.find("bad.yaml:25:34: error: monte_carlo.correlations[0].paths[1]: "
+                      "'bodies[0].mass' is listed twice in this "
+                      "correlation set"),
+            std::string::npos)
+      << msg2;
+}
+
+// An ensemble of an empty file list is a located error (every case indexed the empty list:
+// a segmentation fault in the first case, after the folder was written).
+TEST(Campaign, AnEnsembleOfNoFilesIsLocated) {
+  std::string text = DeckText(5);
+  text.replace(text.find("    - path: bodies[0].initial.altitude"), 0,
+               "    - {path: name, ensemble: {files: []}}\n");
+  const Diagnostics d = LoadBadCampaign(fs::path(::testing::TempDir()) / "mc_no_files", text);
+  const std::string msg = d.Format();
+  EXPECT_EQ(d.size(), 1u) << msg;
+  EXPECT_NE(msg.find("bad.yaml:21:38: error: monte_carlo.dispersions[1].ensemble.files: an "
+                     "ensemble needs at least one file"),
+            std::string::npos)
+      << msg;
+}
+
+// A footprint region that bounds nothing is one located error: a box whose bounds are
+// reversed or equal, a polygon without area or with crossing edges (a figure eight), more than
+// 1000 polygon points (edges are checked pairwise), an origin at or beyond a pole. Each was
+// accepted (91 deg gave an origin of 91 deg; a figure eight counted by the even-odd rule).
+TEST(Campaign, AFootprintRegionMustBoundSomething) {
+  std::string big = "[";
+  for (int k = 0; k < 1001; ++k) {
+    const double a = 2 * 3.141592653589793 * k / 1001;
+    big += (k ? ", [" : "[") + std::to_string(1000 * std::cos(a)) + " m, " +
+           std::to_string(1000 * std::sin(a)) + " m]";
+  }
+  big += "]";
+  const std::pair<std::string, std::string> cases[] = {
+      {"box: {east: [10 km, -10 km], north: [-5 km, 5 km]}",
+       "footprint.box.east: expected [min, max] with min < max"},
+      {"box: {east: [-10 km, 10 km], north: [5 km, 5 km]}",
+       "footprint.box.north: expected [min, max] with min < max"},
+      {"polygon: [[0 m, 0 m], [1 m, 1 m], [2 m, 2 m]]",
+       "footprint.polygon: the polygon has no area"},
+      {"polygon: [[0 m, 0 m], [0 m, 0 m], [0 m, 0 m], [0 m, 0 m]]",
+       "footprint.polygon: the polygon has no area"},
+      {"polygon: [[0 m, 0 m], [1 km, 1 km], [1 km, 0 m], [0 m, 1 km]]",
+       "footprint.polygon: the polygon's edges 0 and 2 cross"},
+      {"polygon: " + big, "footprint.polygon: 1001 points: a footprint polygon has at most 1000"},
+      {"polygon: [[0 m, 0 m], [1 km, 0 m], [0 m, 1 km]], origin: {latitude: 91 deg, longitude: 0 "
+       "deg}",
+       "footprint.origin.latitude: value"},
+      {"polygon: [[0 m, 0 m], [1 km, 0 m], [0 m, 1 km]], origin: {latitude: -90 deg, longitude: 0 "
+       "deg}",
+       "footprint.origin.latitude: the origin must be off the poles"},
+      {"polygon: [[0 m, 0 m], [1 km, 0 m], [0 m, 1 s]]",
+       "footprint.polygon[2][1]: incompatible unit 's'"},
+  };
+  for (const auto& [region, message] : cases) {
+    std::string text = DeckText(5);
+    text.replace(text.find("  requirements:"), 0,
+                 "    - {name: lat, final: probe.latitude_deg}\n"
+                 "    - {name: lon, final: probe.longitude_deg}\n");
+    text += "  footprint: {latitude: lat, longitude: lon, " + region + "}\n";
+    const Diagnostics d = LoadBadCampaign(fs::path(::testing::TempDir()) / "mc_region", text);
+    const std::string msg = d.Format();
+    EXPECT_EQ(d.size(), 1u) << region << "\n" << msg;
+    EXPECT_NE(msg.find("bad.yaml:31:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("error: monte_carlo." + message), std::string::npos) << msg;
+  }
+}
+
+// A path dispersed four times is three errors, one at each later copy (one per earlier copy
+// gave 6 here, and 499,500 for 1000 copies: 9 s and 60 MB of messages).
+TEST(Campaign, ARepeatedDispersionIsOneErrorPerCopy) {
+  std::string text = DeckText(5);
+  const std::string item = "    - path: bodies[0].mass\n      normal: {mean: 10 kg, sigma: 1 kg}\n";
+  text.replace(text.find(item), item.size(), item + item + item + item);
+  const std::string metric = "    - {name: mass, peak: probe.mass_kg}\n";
+  text.replace(text.find(metric), metric.size(), metric + metric + metric);
+  const Diagnostics d = LoadBadCampaign(fs::path(::testing::TempDir()) / "mc_repeated", text);
+  const std::string msg = d.Format();
+  EXPECT_EQ(d.size(), 5u) << msg;
+  for (int line : {20, 22, 24}) {
+    EXPECT_NE(
+        msg.find("bad.yaml:" + std::to_string(line) + ":13: error: monte_carlo.dispersions[" +
+                 std::to_string((line - 18) / 2) + "].path: 'bodies[0].mass' is dispersed twice"),
+        std::string::npos)
+        << msg;
+  }
+}
+
 }  // namespace
 }  // namespace decel::io

@@ -3,8 +3,11 @@
 #include "decel/mc/footprint.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "decel/mc/case_pool.h"
 #include "decel/mc/distributions.h"
@@ -118,6 +121,38 @@ TEST(CasePool, EmitsInCaseOrderWhateverTheThreads) {
                    },
                    [](uint64_t, std::string&&) {}),
                std::runtime_error);
+}
+
+// A thread the system cannot start does not end the process (`decel mc --threads 1000` under
+// an 8 GB address-space limit: 1000 stacks of 8 MB do not fit, and std::thread's exception with
+// the started threads still joinable called std::terminate): the started ones do the work, in
+// order. Run in a child process with an address-space limit 256 MB above what it uses; exits
+// 0 when every case was emitted once, in order.
+[[noreturn]] void RunOrderedUnderAddressLimit() {
+  long pages = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  rlimit rl{};
+  rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(pages) * 4096 + (rlim_t{256} << 20);
+  setrlimit(RLIMIT_AS, &rl);
+  std::vector<uint64_t> cases, seen;
+  for (uint64_t c = 0; c < 200; ++c) cases.push_back(c);
+  RunOrdered(
+      cases, {1000, 0}, [](int, uint64_t c) { return std::to_string(c); },
+      [&](uint64_t c, std::string&& r) {
+        if (r == std::to_string(c)) seen.push_back(c);
+      });
+  std::exit(seen == cases ? 0 : 1);
+}
+
+TEST(CasePool, ThreadsThatCannotStartLeaveTheWorkToTheOthers) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "an address-space limit does not mix with AddressSanitizer's shadow memory";
+#else
+  EXPECT_EXIT(RunOrderedUnderAddressLimit(), ::testing::ExitedWithCode(0), "");
+#endif
 }
 
 }  // namespace

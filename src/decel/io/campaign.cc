@@ -485,6 +485,8 @@ Campaign LoadCampaignFromManifest(const std::string& dir) {
   Campaign c = Finish(std::move(tree), file, m.value("name", "campaign"), diag);
   c.spec.runs = m.value("runs", c.spec.runs);
   c.spec.seed = m.value("seed", c.spec.seed);
+  if (const std::string why = RunCountProblem(c.spec, c.spec.runs); !why.empty())
+    throw std::runtime_error(fmt::format("'{}': {}", mp.string(), why));
   return c;
 }
 
@@ -493,6 +495,8 @@ CampaignOutcome RunCampaign(const Campaign& c0, const CampaignOptions& o) {
   if (o.runs) c.spec.runs = *o.runs;
   if (o.seed) c.spec.seed = *o.seed;
   if (o.shard_count == 0 || o.shard_index >= o.shard_count) throw std::runtime_error("bad shard");
+  if (const std::string why = RunCountProblem(c.spec, c.spec.runs); !why.empty())
+    throw std::runtime_error(why + "; nothing was run");
   if (const auto problems = CheckChain(c0, o); !problems.empty()) {
     std::string all;
     for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;

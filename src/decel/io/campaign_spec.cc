@@ -97,6 +97,8 @@ std::vector<std::string> EnsembleFiles(const MapReader& e) {
     return p.is_absolute() ? p : fs::path(base) / p;
   };
   if (files->IsSequence()) {
+    // An empty list drew from no member: every case indexed an empty list (a crash).
+    if (files->items.empty()) AddError(e.diag(), *files, "an ensemble needs at least one file");
     for (const auto& it : files->items) {
       const fs::path p = resolve(it.scalar);
       if (!fs::is_regular_file(p)) AddError(e.diag(), it, fmt::format("no file '{}'", p.string()));
@@ -483,6 +485,43 @@ void ParseThroughTime(const MapReader& t, const sim::Model& model, CampaignSpec*
     }
   }
 }
+// At most this many footprint polygon points (its edges are checked pairwise).
+constexpr size_t kMaxPolygonVertices = 1000;
+
+// Why a footprint polygon bounds no region (empty if it does): an area of zero (repeated or
+// collinear points) or two edges that cross (a self-intersecting outline has no one inside).
+std::string PolygonProblem(const std::vector<std::pair<double, double>>& p) {
+  const size_t n = p.size();
+  double area2 = 0, scale = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const auto& [x0, y0] = p[i];
+    const auto& [x1, y1] = p[(i + 1) % n];
+    area2 += x0 * y1 - x1 * y0;
+    scale = std::max({scale, std::abs(x0), std::abs(y0)});
+  }
+  auto cross = [](const std::pair<double, double>& o, const std::pair<double, double>& a,
+                  const std::pair<double, double>& b) {
+    return (a.first - o.first) * (b.second - o.second) -
+           (a.second - o.second) * (b.first - o.first);
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const auto &a = p[i], &b = p[(i + 1) % n];
+    for (size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a point
+      const auto &c = p[j], &d = p[(j + 1) % n];
+      const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a),
+                   d4 = cross(c, d, b);
+      if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+        return fmt::format(
+            "the polygon's edges {} and {} cross (list the points around the "
+            "region, without a figure eight)",
+            i, j);
+    }
+  }
+  if (!(std::abs(area2) > 1e-12 * scale * scale))
+    return "the polygon has no area (its points are repeated or on one line)";
+  return "";
+}
 }  // namespace
 
 CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const sim::Model& model,
@@ -490,7 +529,7 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
   CampaignSpec s;
   MapReader r(&section, &diag);
   if (!r.valid()) return s;
-  s.runs = static_cast<uint64_t>(r.Integer("runs", 100, 1));
+  s.runs = static_cast<uint64_t>(r.Integer("runs", 100, 1, static_cast<int>(kMaxRuns)));
   s.seed = static_cast<uint64_t>(r.Integer("seed", 1, 0));
   s.sampling =
       r.Choice("sampling", {"monte_carlo", "latin_hypercube"}, "monte_carlo") == "latin_hypercube"
@@ -516,9 +555,12 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
       }
       continue;
     }
+    // One error for a repeated path, not one per earlier copy (1000 copies gave 499,500).
     for (const auto& other : s.dispersions) {
-      if (other.path == disp.path)
+      if (other.path == disp.path) {
         d.Error("path", fmt::format("'{}' is dispersed twice", disp.path));
+        break;
+      }
     }
     if (d.Has("ensemble")) {
       disp.mode = DispersionMode::kEnsemble;
@@ -594,21 +636,46 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
     s.dispersions.push_back(std::move(disp));
   }
 
-  // Correlations: a matrix or one coefficient shared by every pair.
+  // Correlations: a matrix or one coefficient shared by every pair. A path belongs to at most
+  // one set, once (the sampler's copula needs it: a path in two sets was refused only when the
+  // campaign started, after its folder was written).
+  std::vector<int> set_of(s.dispersions.size(), -1);
+  int set_index = -1;
   for (const MapReader& c : r.MapList("correlations")) {
+    ++set_index;
     if (!c.valid()) continue;
     const DeckNode* paths = c.Get("paths", true);
     mc::CorrelationSet set;
+    bool bad_member = false;
     if (paths && paths->IsSequence()) {
       for (const auto& p : paths->items) {
         auto it = std::find_if(s.dispersions.begin(), s.dispersions.end(),
                                [&](const Dispersion& d) { return d.path == p.scalar; });
+        bad_member = bad_member || it == s.dispersions.end();
         if (it == s.dispersions.end()) {
           AddError(diag, p, fmt::format("'{}' is not a dispersed path", p.scalar));
-        } else {
-          set.members.push_back(static_cast<size_t>(it - s.dispersions.begin()));
+          continue;
         }
+        const auto i = static_cast<size_t>(it - s.dispersions.begin());
+        if (set_of[i] >= 0) {
+          AddError(diag, p,
+                   set_of[i] == set_index
+                       ? fmt::format("'{}' is listed twice in this correlation set", p.scalar)
+                       : fmt::format("'{}' is already in correlations[{}] (a path belongs to one "
+                                     "set: give the two as one matrix)",
+                                     p.scalar, set_of[i]));
+          bad_member = true;
+          continue;
+        }
+        set_of[i] = set_index;
+        set.members.push_back(i);
       }
+    }
+    if (bad_member) {  // the coefficients are not checked against a list that is wrong
+      for (const char* k : {"coefficient", "matrix"}) {
+        if (const DeckNode* n = c.Get(k)) MarkAllRead(*n);
+      }
+      continue;
     }
     const size_t n = set.members.size();
     if (c.Has("coefficient")) {
@@ -654,8 +721,11 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
   for (const MapReader& m : r.MapList("metrics")) {
     if (!m.valid()) continue;
     mc::MetricDef def = ParseMetric(m, model, rec.columns(), diag);
-    for (const auto& o : s.metrics) {
-      if (o.name == def.name) m.Error("name", fmt::format("duplicate metric '{}'", def.name));
+    for (const auto& o : s.metrics) {  // one error for a repeated name, not one per copy
+      if (o.name == def.name) {
+        m.Error("name", fmt::format("duplicate metric '{}'", def.name));
+        break;
+      }
     }
     s.metrics.push_back(std::move(def));
   }
@@ -719,8 +789,14 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
     if (f.Has("origin")) {
       MapReader o = f.Map("origin", true);
       const double k = 180.0 / std::numbers::pi;
-      fp.origin = std::make_pair(o.Quantity("latitude", dim::kAngle) * k,
-                                 o.Quantity("longitude", dim::kAngle) * k);
+      const double half_pi = std::numbers::pi / 2;
+      const double lat = o.Quantity("latitude", dim::kAngle, std::nullopt, {-half_pi, half_pi});
+      if (std::abs(lat) == half_pi)
+        o.Error("latitude",
+                "the origin must be off the poles (a pole's tangent frame has no east)");
+      const double lon = o.Quantity("longitude", dim::kAngle, std::nullopt,
+                                    {-2 * std::numbers::pi, 2 * std::numbers::pi});
+      fp.origin = std::make_pair(lat * k, lon * k);
     }
     if (f.Has("box")) {
       MapReader b = f.Map("box", true);
@@ -728,18 +804,35 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
       const auto n = b.QuantityList("north", dim::kLength, 2);
       if (e.size() == 2 && n.size() == 2) {
         fp.polygon = {{e[0], n[0]}, {e[1], n[0]}, {e[1], n[1]}, {e[0], n[1]}};
+        for (const auto& [key, v] : {std::pair{"east", e}, std::pair{"north", n}}) {
+          if (!(v[0] < v[1])) b.Error(key, "expected [min, max] with min < max");
+        }
       }
     } else if (const DeckNode* poly = f.Get("polygon")) {
-      if (poly->IsSequence() && poly->items.size() >= 3) {
+      if (poly->IsSequence() && poly->items.size() > kMaxPolygonVertices) {
+        AddError(diag, *poly,
+                 fmt::format("{} points: a footprint polygon has at most {}", poly->items.size(),
+                             kMaxPolygonVertices));
+        MarkAllRead(*poly);
+      } else if (poly->IsSequence() && poly->items.size() >= 3) {
+        bool ok = true;
         for (const auto& pt : poly->items) {
-          auto a = pt.IsSequence() && pt.items.size() == 2
-                       ? std::make_pair(ScalarQuantity(pt.items[0], dim::kLength, diag),
-                                        ScalarQuantity(pt.items[1], dim::kLength, diag))
-                       : std::make_pair(std::optional<double>(), std::optional<double>());
-          if (!a.first || !a.second)
+          if (!pt.IsSequence() || pt.items.size() != 2) {
             AddError(diag, pt, "expected [east, north] with length units");
+            ok = false;
+            continue;
+          }
+          // A number that is not a length is its own error (one per mistake).
+          const auto east = ScalarQuantity(pt.items[0], dim::kLength, diag);
+          const auto north = ScalarQuantity(pt.items[1], dim::kLength, diag);
+          if (east && north)
+            fp.polygon.emplace_back(*east, *north);
           else
-            fp.polygon.emplace_back(*a.first, *a.second);
+            ok = false;
+        }
+        if (ok) {
+          if (const std::string why = PolygonProblem(fp.polygon); !why.empty())
+            AddError(diag, *poly, why);
         }
       } else {
         AddError(diag, *poly, "expected a list of at least 3 [east, north] points");
@@ -749,8 +842,31 @@ CampaignSpec ParseCampaign(const DeckNode& section, const DeckNode& deck, const 
     if (f.Has("through_time")) ParseThroughTime(f.Map("through_time", true), model, &s, &fp);
     s.footprint = fp;
   }
+  if (const std::string why = RunCountProblem(s, s.runs); !why.empty())
+    r.Error(r.Has("runs") ? "runs" : "sampling", why);
   ReportUnknownKeys(section, diag);
   return s;
+}
+
+void CheckStudyCampaign(const DeckNode& section, const CampaignSpec& spec, Diagnostics& diag) {
+  if (spec.runs <= kMaxStudyRuns) return;
+  MapReader r(&section, &diag);
+  r.Error("runs", fmt::format("a study runs the campaign at every point and keeps its cases' "
+                              "metrics: at most {} runs (the campaign has {})",
+                              kMaxStudyRuns, spec.runs));
+}
+
+std::string RunCountProblem(const CampaignSpec& spec, uint64_t runs) {
+  if (runs < 1 || runs > kMaxRuns)
+    return fmt::format("{} runs is out of range: a campaign has 1 to {} cases", runs, kMaxRuns);
+  const uint64_t inputs = spec.Inputs().size();
+  if (spec.sampling == mc::Sampling::kLatinHypercube && inputs > kMaxStrata / runs) {
+    return fmt::format(
+        "latin_hypercube keeps a stratum per case and input: {} runs x {} inputs is more than "
+        "{} (use fewer runs or sampling: monte_carlo)",
+        runs, inputs, kMaxStrata);
+  }
+  return "";
 }
 
 void ApplyDraw(const Dispersion& d, double v, DeckNode* n) {

@@ -59,6 +59,21 @@ struct Footprint {
   std::vector<size_t> time_latitude, time_longitude;
 };
 
+/// Bounds on what a campaign holds before its first case (docs/monte_carlo.md "Limits"):
+/// at most kMaxRuns cases (deck `runs` and `--runs`: resume keeps one bit per case, the reports
+/// a metric column, 8 bytes a case); Latin hypercube sampling keeps every input's strata,
+/// 4 bytes a case and input, so runs x sampled inputs at most kMaxStrata (400 MB); a study's
+/// campaign keeps each case's metrics at a point, so at most kMaxStudyRuns cases; at most
+/// kMaxThreads worker threads.
+inline constexpr uint64_t kMaxRuns = 100000000;
+inline constexpr uint64_t kMaxStrata = 100000000;
+inline constexpr uint64_t kMaxStudyRuns = 1000000;
+inline constexpr int kMaxThreads = 1024;
+
+struct CampaignSpec;
+/// Why a campaign of `spec` cannot have `runs` cases (the limits above); empty if it can.
+std::string RunCountProblem(const CampaignSpec& spec, uint64_t runs);
+
 struct CampaignSpec {
   uint64_t runs = 100;
   uint64_t seed = 1;
@@ -74,6 +89,10 @@ struct CampaignSpec {
   /// The sampler's inputs (stream key = path).
   std::vector<mc::SampledInput> Inputs() const;
 };
+
+/// A study's campaign (a deck with both sections) runs at most kMaxStudyRuns cases a point:
+/// an error at `monte_carlo.runs` if it has more.
+void CheckStudyCampaign(const DeckNode& section, const CampaignSpec& spec, Diagnostics& diag);
 
 /// The node at deck path `path` ("bodies[0].mass") in `root`, with the child indices that lead
 /// to it in *where; null if the deck has no such input.

@@ -80,6 +80,7 @@ CompiledDeck Finish(DeckNode tree, const std::string& path, const std::string& n
   }
   if (out.model && study.kind != DeckNode::Kind::kNull) {
     ParseStudy(study, tree, *out.model, out.campaign.present ? &spec : nullptr, diag);
+    if (out.campaign.present) CheckStudyCampaign(section, spec, diag);
   }
   if (!diag.empty()) throw InputError(diag);
   out.tree = std::move(tree);

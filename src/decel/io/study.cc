@@ -288,6 +288,7 @@ Study LoadStudy(const std::string& deck_path) {
   }
   if (st.model && section.kind != DeckNode::Kind::kNull) {
     st.spec = ParseStudy(section, tree, *st.model, st.campaign ? &*st.campaign : nullptr, diag);
+    if (st.campaign) CheckStudyCampaign(mc_section, *st.campaign, diag);
   }
   if (!diag.empty()) throw InputError(diag);
   st.name = st.model->name;

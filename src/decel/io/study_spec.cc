@@ -43,6 +43,11 @@ DeckNode ExtractSection(DeckNode& root, const std::string& key) {
 }
 
 namespace {
+// Bounds on a design's response-surface fit (docs/studies.md "Limits"): points x terms of the
+// least-squares matrix (8 bytes each, and as much again for its QR) and points x terms^2
+// (the QR's work).
+constexpr double kMaxSurfaceCells = 1e8;
+constexpr double kMaxSurfaceWork = 1e11;
 
 // Metric values are in their column unit, angles in degrees (as in history.csv): a limit is
 // converted the same way.
@@ -194,8 +199,11 @@ struct Parser {
         skip();
         continue;
       }
-      for (const auto& o : s.inputs) {
-        if (o.path == x.path) in.Error("path", fmt::format("'{}' is a study input twice", x.path));
+      for (const auto& o : s.inputs) {  // one error for a repeated path, not one per copy
+        if (o.path == x.path) {
+          in.Error("path", fmt::format("'{}' is a study input twice", x.path));
+          break;
+        }
       }
       if (campaign) {
         for (const auto& d : campaign->dispersions) {
@@ -230,6 +238,7 @@ struct Parser {
   }
 
   void Design(const MapReader& d) {
+    const size_t errors_before = diag.size();
     const std::string type =
         d.Choice("type", {"full_factorial", "central_composite", "box_behnken", "latin_hypercube"});
     const size_t k = s.inputs.size();
@@ -267,6 +276,33 @@ struct Parser {
       s.points = static_cast<size_t>(d.Integer("points", std::nullopt, 1, 1000000));
       s.seed = static_cast<uint64_t>(d.Integer("seed", 1, 0));
     }
+    // The response surfaces are least-squares fits, by QR, of an n x p matrix: n points, p the
+    // terms of the largest model they determine. Bounded before anything runs (Box-Behnken on
+    // 300 inputs is 179,400 points and a 45,451-term quadratic: 65 GB and ~1e15 flops).
+    const double kd = static_cast<double>(k), pts = DesignPoints(type, kd);
+    double terms = 0;
+    for (double t : {(kd + 1) * (kd + 2) / 2, 1 + kd + kd * (kd - 1) / 2, kd + 1}) {
+      if (t <= pts) {
+        terms = t;
+        break;
+      }
+    }
+    if (k > 0 && diag.size() == errors_before &&
+        (pts * terms > kMaxSurfaceCells || pts * terms * terms > kMaxSurfaceWork)) {
+      d.Error(type == "latin_hypercube" ? "points" : "type",
+              fmt::format("{} points on {} inputs are too many for the response surfaces (a "
+                          "{}-term least-squares fit to {} points: at most {:g} cells and {:g} "
+                          "points x terms^2)",
+                          pts, k, terms, pts, kMaxSurfaceCells, kMaxSurfaceWork));
+    }
+  }
+
+  // The number of points of a design of type `type` on k inputs (as mc/designs.h makes them).
+  double DesignPoints(const std::string& type, double k) const {
+    if (type == "full_factorial") return std::pow(static_cast<double>(s.levels), k);
+    if (type == "central_composite") return std::pow(2.0, k) + 2 * k + s.center_points;
+    if (type == "box_behnken") return 2 * k * (k - 1) + s.center_points;
+    return static_cast<double>(s.points);
   }
 
   void Optimize(const MapReader& o) {
@@ -348,8 +384,11 @@ StudySpec ParseStudy(const DeckNode& section, const DeckNode& deck, const sim::M
   for (const MapReader& m : r.MapList("metrics")) {
     if (!m.valid()) continue;
     mc::MetricDef def = ParseMetricEntry(m, model, rec.columns(), diag);
-    for (const auto& o : s.metrics) {
-      if (o.name == def.name) m.Error("name", fmt::format("duplicate metric '{}'", def.name));
+    for (const auto& o : s.metrics) {  // one error for a repeated name, not one per copy
+      if (o.name == def.name) {
+        m.Error("name", fmt::format("duplicate metric '{}'", def.name));
+        break;
+      }
     }
     s.metrics.push_back(std::move(def));
   }

@@ -4,6 +4,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 namespace decel::mc {
@@ -74,8 +75,17 @@ void RunOrdered(const std::function<bool(uint64_t* c)>& next, const PoolOptions&
   if (threads == 1) {
     worker(0);
   } else {
+    // A thread the system cannot start (its stack does not fit the address space, a process
+    // limit) leaves the work to the ones started: the output is the same for any count.
     std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+    for (int i = 0; i < threads; ++i) {
+      try {
+        pool.emplace_back(worker, i);
+      } catch (const std::system_error&) {
+        break;
+      }
+    }
+    if (pool.empty()) worker(0);
     for (auto& t : pool) t.join();
   }
   if (error) std::rethrow_exception(error);
