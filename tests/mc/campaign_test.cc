@@ -256,23 +256,16 @@ TEST(Campaign, APathInTwoCorrelationSetsIsLocated) {
   const Diagnostics d = LoadBadCampaign(fs::path(::testing::TempDir()) / "mc_corr_twice", text);
   const std::string msg = d.Format();
   EXPECT_EQ(d.size(), 4u) << msg;
-  EXPECT_NE(msg.find("bad.yaml:26:16: error: monte_carlo.correlations[1].paths[0]: "
-                     "'bodies[0].initial.altitude' is already in "
-                     "correlations[0]"),
-            std::string::npos)
-      << msg;
-  EXPECT_NE(msg.find("bad.yaml:26:46: error: monte_carlo.correlations[1].paths[1]: "
-                     "'bodies[0].mass' is already in correlations[0]"),
-            std::string::npos)
-      << msg;
-  EXPECT_NE(msg.find("bad.yaml:27:16: error: monte_carlo.correlations[2].paths[0]: "
-                     "'bodies[0].mass' is already in correlations[0]"),
-            std::string::npos)
-      << msg;
-  EXPECT_NE(msg.find("bad.yaml:27:34: error: monte_carlo.correlations[2].paths[1]: "
-                     "'bodies[0].mass' is already in correlations[0]"),
-            std::string::npos)
-      << msg;
+  for (const char* want : {"bad.yaml:26:16: error: monte_carlo.correlations[1].paths[0]: "
+                           "'bodies[0].initial.altitude' is already in correlations[0]",
+                           "bad.yaml:26:46: error: monte_carlo.correlations[1].paths[1]: "
+                           "'bodies[0].mass' is already in correlations[0]",
+                           "bad.yaml:27:16: error: monte_carlo.correlations[2].paths[0]: "
+                           "'bodies[0].mass' is already in correlations[0]",
+                           "bad.yaml:27:34: error: monte_carlo.correlations[2].paths[1]: "
+                           "'bodies[0].mass' is already in correlations[0]"}) {
+    EXPECT_NE(msg.find(want), std::string::npos) << want << "\n" << msg;
+  }
   // Twice in one set (and in no other).
   text = DeckText(5);
   text.replace(text.find("  metrics:"), 0,
