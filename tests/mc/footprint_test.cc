@@ -128,7 +128,7 @@ TEST(CasePool, EmitsInCaseOrderWhateverTheThreads) {
 // the started threads still joinable called std::terminate): the started ones do the work, in
 // order. Run in a child process with an address-space limit 256 MB above what it uses; exits
 // 0 when every case was emitted once, in order.
-[[noreturn]] void RunOrderedUnderAddressLimit() {
+[[noreturn]] [[maybe_unused]] void RunOrderedUnderAddressLimit() {  // unused under ASan
   long pages = 0;
   if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
     if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
